@@ -190,6 +190,9 @@ Experiment load_experiment(const std::string& path, const std::string& out_overr
   }
   base.threads = threads;
   make_folders(e.out_root + "/" + e.name + "/requests");
+  // Configurations per algorithm first, then the runs scene by scene and seed by seed with the
+  // algorithms innermost: a grid stopped part-way has complete comparisons for the scenes it did.
+  std::vector<TrainConfig> algo_configs;
   for (const auto& algo : algorithms) {
     TrainConfig algo_config = base;
     if (const YAML::Node overrides = root["algorithm_overrides"]) {
@@ -199,14 +202,18 @@ Experiment load_experiment(const std::string& path, const std::string& out_overr
         r.finish();
       }
     }
-    for (const auto& scene : scenes) {
-      const std::string file = scene_file(scene, dir);
-      try {
-        load_scenario(file);  // validate now: an impossible scene stops the grid before it starts
-      } catch (const InputError& error) {
-        throw InputError(path + ": key 'scenes': scene '" + scene + "': " + error.what());
-      }
-      for (const std::int64_t seed : seeds) {
+    algo_configs.push_back(algo_config);
+  }
+  for (const auto& scene : scenes) {
+    const std::string file = scene_file(scene, dir);
+    try {
+      load_scenario(file);  // validate now: an impossible scene stops the grid before it starts
+    } catch (const InputError& error) {
+      throw InputError(path + ": key 'scenes': scene '" + scene + "': " + error.what());
+    }
+    for (const std::int64_t seed : seeds) {
+      for (std::size_t a = 0; a < algorithms.size(); ++a) {
+        const std::string& algo = algorithms[a];
         RunSpec run;
         run.algo = algo;
         run.scene = scene_name(file);
@@ -218,7 +225,7 @@ Experiment load_experiment(const std::string& path, const std::string& out_overr
                   std::to_string(seed);
         run.request = e.out_root + "/" + e.name + "/requests/" + algo + "__" + run.scene +
                       "__seed-" + std::to_string(seed) + ".yaml";
-        TrainConfig c = algo_config;
+        TrainConfig c = algo_configs[a];
         c.algo = algo;
         c.env = "nav";
         c.scenario = file;

@@ -1,0 +1,21 @@
+# The paper's grid at the scale a 2-core machine finishes in a few hours: the paper's six scenes,
+# three algorithms, training budgets (300 episodes on obstacle_free, 800 elsewhere), episodes of at
+# most 1000 steps, gamma, batch and learning rates (Table I), but 2 x 64 networks instead of 3 x 512
+# (about 120x less work per update) and 3 seeds instead of 5. Runs are ordered scene by scene, so a
+# grid stopped part-way has complete comparisons for the scenes it finished.
+#   sacnav experiment configs/reduced.yaml        (continue later with the same command)
+name: reduced
+out: runs
+algorithms: [sac, per-sac, ep-per-sac]
+scenes: [obstacle_free, discrete, one_shape, u_shape, mixed_1, mixed_2]
+seeds: [1, 2, 3]
+baselines: [apf, dwa]
+eval_sampled: 50
+episodes: 800
+episodes_per_scene: {obstacle_free: 300}
+threads: 1
+jobs: 0
+train:
+  sac: {hidden: [64, 64], gamma: 0.99, batch_size: 256, actor_lr: 0.0003, critic_lr: 0.0003}
+  eval_every: 10
+  checkpoint_every: 10
