@@ -42,12 +42,6 @@ void validate_per_config(const PerConfig& c, const std::string& source) {
         ": key 'replay.per.weight_normalization': expected batch_max or global_min, got '" +
         c.weight_normalization + "'");
   }
-  if (c.uniform_actor_batch) {
-    throw InputError(
-        source +
-        ": key 'replay.per.uniform_actor_batch': true needs a SAC update with a separate "
-        "actor batch, which this build does not have");
-  }
 }
 
 void validate_td_priority_config(const TdPriorityConfig& c, const std::string& source) {

@@ -309,11 +309,12 @@ struct SacAgent::Impl {
   bool on_cpu;
   NetStack actor, critic, target;
   // Rows: actor [next_obs; obs] (2B), critics [(obs, a); (obs, a_pi)] (2B), targets B or 2B.
+  // With a separate actor batch, the obs of rows [B, 2B) (actor and a_pi critic rows) come from it.
   Activations actor_act, critic_act[2], target_act[2], act1;
   std::int64_t target_rows;
   at::Tensor host_actor_in, host_critic_in, host_target_in, host_reward, host_terminal, host_weight,
-      host_eps, host_act_eps;
-  at::Tensor reward, terminal, weight, eps, act_eps;
+      host_actor_weight, host_eps, host_act_eps;
+  at::Tensor reward, terminal, weight, actor_weight, eps, act_eps;
   at::Tensor action_grad;  // dL/da for the actor rows, [B, A]
   double log_alpha;
   double alpha_m{0.0}, alpha_v{0.0};
@@ -347,12 +348,14 @@ struct SacAgent::Impl {
     host_reward = at::zeros({b}, host);
     host_terminal = at::zeros({b}, host);
     host_weight = at::zeros({b}, host);
+    host_actor_weight = at::zeros({b}, host);
     host_eps = at::zeros({2 * b, ad}, host);
     host_act_eps = at::zeros({1, ad}, host);
     auto on_device = [&](const at::Tensor& t) { return on_cpu ? t : t.to(device); };
     reward = on_device(host_reward);
     terminal = on_device(host_terminal);
     weight = on_device(host_weight);
+    actor_weight = on_device(host_actor_weight);
     eps = on_device(host_eps);
     act_eps = on_device(host_act_eps);
     action_grad = at::zeros({b, ad}, at::TensorOptions().dtype(at::kFloat).device(device));
@@ -379,7 +382,8 @@ struct SacAgent::Impl {
     if (!on_cpu) dev.copy_(host, /*non_blocking=*/false);
   }
 
-  void stage_batch(const Batch& bt) {
+  // `ab`: the batch of the actor and temperature losses (rows [B, 2B)); `bt` itself if none.
+  void stage_batch(const Batch& bt, const Batch& ab) {
     const int B = batch, O = obs_dim, A = action_dim;
     float* actor_in = host_actor_in.data_ptr<float>();
     float* critic_in = host_critic_in.data_ptr<float>();
@@ -389,11 +393,12 @@ struct SacAgent::Impl {
       const float* o = bt.obs.data() + static_cast<std::size_t>(i) * O;
       const float* no = bt.next_obs.data() + static_cast<std::size_t>(i) * O;
       const float* a = bt.action.data() + static_cast<std::size_t>(i) * A;
+      const float* o_pi = ab.obs.data() + static_cast<std::size_t>(i) * O;
       std::memcpy(actor_in + static_cast<std::size_t>(i) * O, no, obs_bytes);
-      std::memcpy(actor_in + static_cast<std::size_t>(B + i) * O, o, obs_bytes);
+      std::memcpy(actor_in + static_cast<std::size_t>(B + i) * O, o_pi, obs_bytes);
       std::memcpy(critic_in + static_cast<std::size_t>(i) * (O + A), o, obs_bytes);
       std::memcpy(critic_in + static_cast<std::size_t>(i) * (O + A) + O, a, sizeof(float) * A);
-      std::memcpy(critic_in + static_cast<std::size_t>(B + i) * (O + A), o, obs_bytes);
+      std::memcpy(critic_in + static_cast<std::size_t>(B + i) * (O + A), o_pi, obs_bytes);
       std::memcpy(target_in + static_cast<std::size_t>(i) * (O + A), no, obs_bytes);
       if (target_rows > B) {
         std::memcpy(target_in + static_cast<std::size_t>(B + i) * (O + A), o, obs_bytes);
@@ -404,6 +409,7 @@ struct SacAgent::Impl {
     std::memcpy(host_reward.data_ptr<float>(), bt.reward.data(), sizeof(float) * B);
     std::memcpy(host_terminal.data_ptr<float>(), bt.terminal.data(), sizeof(float) * B);
     std::memcpy(host_weight.data_ptr<float>(), bt.weight.data(), sizeof(float) * B);
+    std::memcpy(host_actor_weight.data_ptr<float>(), ab.weight.data(), sizeof(float) * B);
     if (on_cpu) {
       actor_act.h[0].copy_(host_actor_in);
       critic_act[0].h[0].copy_(host_critic_in);
@@ -415,17 +421,19 @@ struct SacAgent::Impl {
       upload(host_reward, reward);
       upload(host_terminal, terminal);
       upload(host_weight, weight);
+      upload(host_actor_weight, actor_weight);
     }
   }
 
-  UpdateStats update(const Batch& bt, Rng& rng, bool step = true) {
+  UpdateStats update(const Batch& bt, const Batch& ab, Rng& rng, bool step = true) {
     SACNAV_DEMAND(bt.size == batch && bt.obs_dim == obs_dim && bt.action_dim == action_dim);
+    SACNAV_DEMAND(ab.size == batch && ab.obs_dim == obs_dim && ab.action_dim == action_dim);
     const std::int64_t B = batch, A = action_dim, O = obs_dim;
     const double alpha = std::exp(log_alpha);
     const double lo = config.log_std_min, hi = config.log_std_max;
 
     // Inputs and policy noise.
-    stage_batch(bt);
+    stage_batch(bt, ab);
     float* e = host_eps.data_ptr<float>();
     for (std::int64_t i = 0; i < 2 * B * A; ++i) e[i] = static_cast<float>(rng.normal());
     upload(host_eps, eps);
@@ -475,7 +483,7 @@ struct SacAgent::Impl {
     const at::Tensor first_is_min = (qpi0 <= qpi1).to(at::kFloat);
     const at::Tensor min_qpi = at::minimum(qpi0, qpi1);
     const at::Tensor actor_term = alpha * log_prob_pi - min_qpi;
-    const at::Tensor actor_w = config.actor_uses_weights ? weight : at::ones_like(weight);
+    const at::Tensor actor_w = config.actor_uses_weights ? actor_weight : at::ones_like(weight);
     const at::Tensor actor_loss = (actor_w * actor_term).mean();
 
     // Upstream gradients: critic-loss rows [0, B), actor-loss rows [B, 2B).
@@ -609,7 +617,12 @@ SacAgent::~SacAgent() = default;
 
 UpdateStats SacAgent::update(const Batch& batch, Rng& rng) {
   c10::InferenceMode guard;
-  return impl_->update(batch, rng);
+  return impl_->update(batch, batch, rng);
+}
+
+UpdateStats SacAgent::update(const Batch& critic_batch, const Batch& actor_batch, Rng& rng) {
+  c10::InferenceMode guard;
+  return impl_->update(critic_batch, actor_batch, rng);
 }
 
 const PerSampleTerms& SacAgent::per_sample() const {
@@ -705,10 +718,15 @@ MlpWeights SacAgent::actor_weights() const {
 
 SacAgentTesting::Gradients SacAgentTesting::gradients(SacAgent& agent, const Batch& batch,
                                                       Rng& rng) {
+  return gradients(agent, batch, batch, rng);
+}
+
+SacAgentTesting::Gradients SacAgentTesting::gradients(SacAgent& agent, const Batch& batch,
+                                                      const Batch& actor_batch, Rng& rng) {
   c10::InferenceMode guard;
   SacAgent::Impl& m = *agent.impl_;
   Gradients g;
-  const UpdateStats stats = m.update(batch, rng, /*step=*/false);
+  const UpdateStats stats = m.update(batch, actor_batch, rng, /*step=*/false);
   g.critic_loss = stats.critic_loss;
   g.actor_loss = stats.actor_loss;
   copy_to_host(m.critic.grad, g.critic);

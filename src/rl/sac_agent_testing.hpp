@@ -14,6 +14,9 @@ struct SacAgentTesting {
   };
   /// Losses and gradients of one update on `batch` without changing any parameter.
   static Gradients gradients(SacAgent& agent, const Batch& batch, Rng& rng);
+  /// The same with the actor and temperature losses on `actor_batch`.
+  static Gradients gradients(SacAgent& agent, const Batch& batch, const Batch& actor_batch,
+                             Rng& rng);
   /// Flat parameters: per network, per layer, weights [in][out] then bias (critics: both).
   static std::vector<float> parameters(const SacAgent& agent, Net net);
   static void set_parameters(SacAgent& agent, Net net, const std::vector<float>& values);

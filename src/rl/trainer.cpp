@@ -307,6 +307,7 @@ class Run {
     sac.target_q_on_batch = sac.target_q_on_batch || replay_->needs_target_q_on_batch();
     agent_ = std::make_unique<SacAgent>(obs_dim_, action_dim_, sac, init, config_.device);
     batch_ = Batch(config_.sac.batch_size, obs_dim_, action_dim_);
+    actor_batch_ = Batch(config_.sac.batch_size, obs_dim_, action_dim_);
     obs_.assign(obs_dim_, 0.0f);
     next_obs_.assign(obs_dim_, 0.0f);
     action_.assign(action_dim_, 0.0f);
@@ -637,9 +638,12 @@ class Run {
         if (p_.total_steps >= config_.warmup_steps && replay_->size() >= batch) {
           for (int k = 0; k < config_.updates_per_step; ++k) {
             replay_->sample(batch_, sample_rng_, budget_fraction());
+            const bool actor_batch = replay_->samples_actor_batch();
+            if (actor_batch) replay_->sample_actor(actor_batch_, sample_rng_);
             UpdateStats u;
             try {
-              u = agent_->update(batch_, update_rng_);
+              u = actor_batch ? agent_->update(batch_, actor_batch_, update_rng_)
+                              : agent_->update(batch_, update_rng_);
             } catch (const NumericalError& e) {
               throw NumericalError(std::string(e.what()) + " in episode " +
                                    std::to_string(p_.episodes_done + 1) +
@@ -746,7 +750,7 @@ class Run {
   int obs_dim_{0}, action_dim_{0};
   std::unique_ptr<ExperienceReplay> replay_;
   std::unique_ptr<SacAgent> agent_;
-  Batch batch_;
+  Batch batch_, actor_batch_;
   std::vector<float> obs_, next_obs_, action_;
   Progress p_;
   nlohmann::json meta_;

@@ -372,7 +372,7 @@ TEST(TdPriority, RejectsBadConfig) {
   EXPECT_THROW(validate_td_priority_config(TdPriorityConfig{}, "x"), InputError);  // auto
   PerConfig per;
   per.uniform_actor_batch = true;
-  EXPECT_THROW(validate_per_config(per, "x"), InputError);
+  EXPECT_NO_THROW(validate_per_config(per, "x"));
 }
 
 }  // namespace

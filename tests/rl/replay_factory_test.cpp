@@ -174,5 +174,47 @@ TEST(ReplayFactory, RejectsBadSettingsNamingTheSource) {
   EXPECT_THROW(make_experience_replay(config, "x", kObs, kAct), InputError);
 }
 
+TEST(ReplayFactory, UniformActorBatchSamplesTheLiveBufferUniformly) {
+  TrainConfig config = small_config("per-sac");
+  config.replay.per.uniform_actor_batch = true;
+  auto replay = make_experience_replay(config, "test", kObs, kAct);
+  EXPECT_TRUE(replay->samples_actor_batch());
+  EXPECT_FALSE(
+      make_experience_replay(small_config("per-sac"), "test", kObs, kAct)->samples_actor_batch());
+  Rng rng(3);
+  Trace trace;
+  drive(*replay, rng, 1, 2, trace);  // 100 transitions, priorities far from uniform
+  Batch batch(kBatch, kObs, kAct);
+  std::map<std::int64_t, int> hits;
+  for (int k = 0; k < 400; ++k) {
+    replay->sample_actor(batch, rng);
+    for (int i = 0; i < kBatch; ++i) {
+      EXPECT_EQ(batch.weight[std::size_t(i)], 1.0f);
+      ++hits[batch.slot[std::size_t(i)]];
+    }
+  }
+  // 12800 draws over 100 slots: every slot near 128 (a binomial sd of ~11).
+  ASSERT_EQ(hits.size(), 100u);
+  for (const auto& [slot, n] : hits) EXPECT_NEAR(n, 128, 60) << "slot " << slot;
+}
+
+TEST(ReplayFactory, UniformActorBatchRejectsSacAndTheCompositeActorTerm) {
+  TrainConfig config = small_config("sac");
+  config.replay.per.uniform_actor_batch = true;
+  EXPECT_THROW(make_experience_replay(config, "x", kObs, kAct), InputError);
+  config = small_config("ep-per-sac");  // composite with phi = 0.25
+  config.replay.per.uniform_actor_batch = true;
+  try {
+    make_experience_replay(config, "runs/y/config.yaml", kObs, kAct);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("runs/y/config.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("replay.td_priority.phi"), std::string::npos) << what;
+  }
+  config.replay.td_priority.phi = 0.0;
+  EXPECT_TRUE(make_experience_replay(config, "x", kObs, kAct)->samples_actor_batch());
+}
+
 }  // namespace
 }  // namespace sacnav

@@ -165,6 +165,42 @@ TEST(SacAgent, GradientsMatchFiniteDifferences) {
   check(SacAgentTesting::Net::kActor, g.actor, true);
 }
 
+TEST(SacAgent, SeparateActorBatchSplitsTheLosses) {
+  Rng rng(21);
+  SacConfig c = small_config();
+  c.actor_uses_weights = true;
+  SacAgent agent(5, 2, c, rng);
+  const Batch critic_batch = random_batch(8, 5, 2, rng);
+  const Batch actor_batch = random_batch(8, 5, 2, rng);
+  const Rng noise(9);
+  Rng n0 = noise, n1 = noise, n2 = noise;
+  const auto split = SacAgentTesting::gradients(agent, critic_batch, actor_batch, n0);
+  const auto critic_only = SacAgentTesting::gradients(agent, critic_batch, n1);
+  const auto actor_only = SacAgentTesting::gradients(agent, actor_batch, n2);
+  // The critic loss and its gradients come from the critic batch alone, the actor loss and its
+  // gradients (IS weights included) from the actor batch alone.
+  EXPECT_DOUBLE_EQ(split.critic_loss, critic_only.critic_loss);
+  EXPECT_NEAR(split.actor_loss, actor_only.actor_loss, 1e-6 * (1.0 + std::abs(split.actor_loss)));
+  EXPECT_NE(split.actor_loss, critic_only.actor_loss);
+  ASSERT_EQ(split.critic.size(), critic_only.critic.size());
+  for (std::size_t i = 0; i < split.critic.size(); ++i) {
+    ASSERT_NEAR(split.critic[i], critic_only.critic[i], 1e-6) << i;
+  }
+  ASSERT_EQ(split.actor.size(), actor_only.actor.size());
+  double differs = 0.0;
+  for (std::size_t i = 0; i < split.actor.size(); ++i) {
+    ASSERT_NEAR(split.actor[i], actor_only.actor[i], 1e-5 * (1.0 + std::abs(actor_only.actor[i])))
+        << i;
+    differs = std::max(differs, double(std::abs(split.actor[i] - critic_only.actor[i])));
+  }
+  EXPECT_GT(differs, 1e-4);  // the actor batch really changed the actor gradient
+  // A full step on the two batches reports the actor terms of the actor batch.
+  Rng n3 = noise;
+  agent.update(critic_batch, actor_batch, n3);
+  EXPECT_EQ(agent.updates(), 1);
+  EXPECT_TRUE(std::isfinite(agent.per_sample().actor_term[0]));
+}
+
 TEST(SacAgent, TargetsMoveByPolyakAverage) {
   Rng rng(6);
   SacConfig c = small_config();

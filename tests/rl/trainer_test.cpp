@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "sacnav/rl/mlp_policy.hpp"
+#include "sacnav/rl/replay_factory.hpp"
 
 namespace sacnav {
 namespace {
@@ -141,6 +142,31 @@ TEST(Trainer, InterruptedAndResumedRunWritesTheSameRows) {
   ASSERT_EQ(train(tiny_pendulum(6), o), TrainStatus::kInterrupted);
   EXPECT_EQ(rows_without_wall_time(dir).size(), 4u);
   ASSERT_EQ(train(load_run_config(dir), options_for(dir, true)), TrainStatus::kFinished);
+  EXPECT_EQ(rows_without_wall_time(dir), rows_without_wall_time(ref));
+}
+
+TEST(Trainer, UniformActorBatchTrainsAndResumesIdentically) {
+  TrainConfig config = tiny_pendulum(6);
+  config.algo = "per-sac";
+  auto per_options = [](const std::string& dir, bool resume = false) {
+    TrainOptions o = options_for(dir, resume);
+    o.replay_factory = make_experience_replay;
+    return o;
+  };
+  const std::string plain = run_dir("per_plain");
+  ASSERT_EQ(train(config, per_options(plain)), TrainStatus::kFinished);
+  config.replay.per.uniform_actor_batch = true;
+  const std::string ref = run_dir("per_uniform_actor");
+  ASSERT_EQ(train(config, per_options(ref)), TrainStatus::kFinished);
+  EXPECT_NE(rows_without_wall_time(ref), rows_without_wall_time(plain));
+  EXPECT_NE(load_run_config(ref).replay.per.uniform_actor_batch, false);  // in config.yaml
+  const std::string dir = run_dir("per_uniform_actor_sigint");
+  TrainOptions o = per_options(dir);
+  o.on_episode = [](const TrainProgress& p) {
+    if (p.episodes_done == 3) raise(SIGINT);
+  };
+  ASSERT_EQ(train(config, o), TrainStatus::kInterrupted);
+  ASSERT_EQ(train(load_run_config(dir), per_options(dir, true)), TrainStatus::kFinished);
   EXPECT_EQ(rows_without_wall_time(dir), rows_without_wall_time(ref));
 }
 

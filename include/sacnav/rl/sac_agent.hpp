@@ -96,6 +96,11 @@ class SacAgent {
   /// One gradient step on `batch` (batch.size == config.batch_size, IS weights in batch.weight).
   /// Policy noise comes from `rng`. Throws NumericalError (parameters untouched) on a NaN loss.
   UpdateStats update(const Batch& batch, Rng& rng);
+  /// The same with the actor and temperature losses on `actor_batch` (its obs and, with
+  /// actor_uses_weights, its weights) and the critic loss on `critic_batch`: prioritized critics
+  /// with a uniformly sampled actor batch (LA3P, Saglam et al. 2023). Same cost as update().
+  /// per_sample().actor_term and log_prob then refer to `actor_batch`'s rows.
+  UpdateStats update(const Batch& critic_batch, const Batch& actor_batch, Rng& rng);
   const PerSampleTerms& per_sample() const;
 
   /// Action in [-1, 1]^A for one normalized observation: tanh(mean) if deterministic, else a

@@ -100,6 +100,11 @@ class ExperienceReplay {
   virtual std::vector<std::pair<std::string, double>> columns() const { return {}; }
   /// True if the SAC update must also evaluate the target critics at (s, a).
   virtual bool needs_target_q_on_batch() const { return false; }
+  /// True if the actor and temperature losses take a batch of their own (sample_actor).
+  virtual bool samples_actor_batch() const { return false; }
+  /// Fills `batch` for the actor and temperature losses (uniform, weights 1); called after
+  /// sample() when samples_actor_batch().
+  virtual void sample_actor(Batch& batch, Rng& rng) { (void)batch, (void)rng; }
   virtual void save(std::vector<char>& out) const = 0;
   virtual void load(const char* data, std::size_t length, const std::string& source) = 0;
 };
