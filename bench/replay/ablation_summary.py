@@ -14,13 +14,15 @@ import statistics
 import sys
 from pathlib import Path
 
-VARIANTS = ["sac", "per-sac", "ep-per-sac", "ep-critic", "ep-fixed"]
+VARIANTS = ["sac", "per-sac", "ep-per-sac", "ep-critic", "ep-fixed", "per-ua", "ep-critic-ua"]
 LABELS = {
     "sac": "SAC (uniform)",
     "per-sac": "PER-SAC (critic TD)",
     "ep-per-sac": "EP-PER-SAC (composite + exploration pool)",
     "ep-critic": "EP-PER-SAC, critic-only priority",
     "ep-fixed": "EP-PER-SAC, fixed pool",
+    "per-ua": "PER-SAC, uniform actor batch",
+    "ep-critic-ua": "EP-PER-SAC, critic-only priority, uniform actor batch",
 }
 
 
