@@ -1,8 +1,11 @@
-# The paper's grid at the scale a 2-core machine finishes in a few hours: the paper's six scenes,
-# three algorithms, training budgets (300 episodes on obstacle_free, 800 elsewhere), episodes of at
-# most 1000 steps, gamma, batch and learning rates (Table I), but 2 x 64 networks instead of 3 x 512
-# (about 120x less work per update) and 3 seeds instead of 5. Runs are ordered scene by scene, so a
-# grid stopped part-way has complete comparisons for the scenes it finished.
+# The paper's grid at the scale a 2-core machine finishes in about an hour: the paper's six scenes,
+# three algorithms, training budgets (300 episodes on obstacle_free, 800 elsewhere), gamma, batch
+# and learning rates (Table I), with four stated reductions: 2 x 64 networks instead of 3 x 512
+# (about 120x less work per update), 3 seeds instead of 5, episodes of at most 500 steps instead of
+# 1000, and the shaped `progress` reward instead of the paper's Eq. 11 (with Eq. 11, SAC reached the
+# goal of `discrete` in none of its first 269 episodes: it learns to face the goal and wait; see
+# docs/REPRODUCTION.md). Runs are ordered scene by scene, so a grid stopped part-way has complete
+# comparisons for the scenes it finished.
 #   sacnav experiment configs/reduced.yaml        (continue later with the same command)
 name: reduced
 out: runs
@@ -19,3 +22,4 @@ train:
   sac: {hidden: [64, 64], gamma: 0.99, batch_size: 256, actor_lr: 0.0003, critic_lr: 0.0003}
   eval_every: 10
   checkpoint_every: 10
+  nav: {max_steps: 500, reward: {preset: progress}}
