@@ -165,9 +165,10 @@ struct TrainArgs {
   bool quiet{false};
 };
 
+/// The source tree's commit when the run starts, with "-dirty" if it had uncommitted changes.
 std::string git_commit() {
-  std::string cmd =
-      std::string("git -C '") + SACNAV_SOURCE_DIR + "' rev-parse --short HEAD 2>/dev/null";
+  std::string cmd = std::string("git -C '") + SACNAV_SOURCE_DIR +
+                    "' describe --always --dirty --abbrev=7 --match none 2>/dev/null";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return "unknown";
   char text[64] = {0};
