@@ -27,26 +27,29 @@ namespace {
 const char* const kScenes[] = {"obstacle_free", "discrete", "one_shape", "u_shape",
                                "mixed_1",       "mixed_2",  "lab"};
 
-/// The one-run experiment trained by the demo (embedded defaults).
-std::string demo_experiment(long long steps, int threads) {
+/// The one-run experiment trained by the demo (embedded defaults): the settings of
+/// configs/reduced.yaml on obstacle_free (2 x 64 nets, progress reward, 500-step episodes), whose
+/// nine runs all reached the goal from the fixed start after 300 episodes (docs/REPRODUCTION.md).
+std::string demo_experiment(int episodes, int threads) {
   return "# Written by `sacnav demo`: one EP-PER-SAC run on the obstacle-free scene.\n"
          "name: demo\n"
          "algorithms: [ep-per-sac]\n"
          "scenes: [obstacle_free]\n"
          "seeds: [1]\n"
-         "steps: " +
-         std::to_string(steps) +
+         "episodes: " +
+         std::to_string(episodes) +
          "\n"
          "threads: " +
          std::to_string(threads) +
          "\n"
          "jobs: 1\n"
-         "eval_sampled: 10\n"
+         "eval_sampled: 20\n"
          "train:\n"
-         "  sac: {hidden: [256, 256]}\n"
+         "  sac: {hidden: [64, 64]}\n"
          "  warmup_steps: 1000\n"
          "  eval_every: 10\n"
-         "  checkpoint_every: 10\n";
+         "  checkpoint_every: 10\n"
+         "  nav: {max_steps: 500, reward: {preset: progress}}\n";
 }
 
 }  // namespace
@@ -58,19 +61,19 @@ void add_demo_command(CLI::App& app) {
     std::string scenes = std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper";
     std::string models = std::string(SACNAV_SOURCE_DIR) + "/models";
     std::string out = "out/demo";
-    long long train_steps = 20000;
-    int threads = 2;
+    int train_episodes = 300;
+    int threads = 1;
     bool no_train = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--scenes", a->scenes, "Folder with the scenario files");
   cmd->add_option("--models", a->models, "Folder with trained policies <scene>.sacnav");
   cmd->add_option("--out", a->out, "Output folder");
-  cmd->add_option("--train-steps", a->train_steps, "Environment steps of the fresh training run");
+  cmd->add_option("--train-episodes", a->train_episodes, "Episodes of the fresh training run");
   cmd->add_option("--threads", a->threads, "LibTorch threads of the fresh training run");
   cmd->add_flag("--no-train", a->no_train, "Skip the fresh training run");
   cmd->callback([a] {
-    if (a->train_steps < 1000) throw InputError("option --train-steps: must be >= 1000");
+    if (a->train_episodes < 1) throw InputError("option --train-episodes: must be >= 1");
     if (a->threads < 1) throw InputError("option --threads: must be >= 1");
     make_folders(a->out + "/scenes");
 
@@ -123,11 +126,11 @@ void add_demo_command(CLI::App& app) {
     // 3. A fresh EP-PER-SAC run on the obstacle-free scene, then its report.
     if (!a->no_train) {
       std::printf(
-          "\n== 3/3  training a fresh EP-PER-SAC policy on obstacle_free (%lld steps, %d "
-          "threads)\n",
-          a->train_steps, a->threads);
+          "\n== 3/3  training a fresh EP-PER-SAC policy on obstacle_free (%d episodes, %d "
+          "thread%s)\n",
+          a->train_episodes, a->threads, a->threads == 1 ? "" : "s");
       const std::string config = a->out + "/demo_experiment.yaml";
-      write_file_atomic(config, demo_experiment(a->train_steps, a->threads));
+      write_file_atomic(config, demo_experiment(a->train_episodes, a->threads));
       const std::string root = a->out + "/runs";
       if (run_self({"experiment", config, "--out", root}) != 0) {
         std::fprintf(stderr, "sacnav demo: the training run failed (logs in %s/demo/logs)\n",

@@ -123,7 +123,9 @@ if(SACNAV_BUILD_TESTS)
     set(_e2e_policy ${PROJECT_SOURCE_DIR}/models/lab.sacnav)
   endif()
   if(_e2e_policy AND _sacnav_policy_target)
-    set(_e2e_controller --policy ${_e2e_policy})
+    # The policy saw one exact ray per beam in training: give it the beam nearest each sector
+    # centre (docs/ROS.md, "Training versus deployment").
+    set(_e2e_controller --policy ${_e2e_policy} --planner-param sector_half_width_deg:=0.5)
   else()
     # DWA alone stalls in front of the lab's temporary "person"; a user would click waypoints.
     set(_e2e_controller --planner dwa --waypoint=-0.6,-1.55 --waypoint=0.5,-0.1
