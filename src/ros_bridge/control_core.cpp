@@ -41,8 +41,10 @@ ControlCore::ControlCore(const PlannerNodeConfig& config, Policy& policy)
 
 ScanCheck ControlCore::on_scan(const LaserScanView& scan, double mounting_yaw,
                                double receive_time) {
-  const ScanCheck check = converter_.convert(scan, mounting_yaw, scan_buffer_.data());
+  double nearest = 0.0;
+  const ScanCheck check = converter_.convert(scan, mounting_yaw, scan_buffer_.data(), &nearest);
   if (check != ScanCheck::kOk) return check;
+  nearest_ = nearest;
   std::copy(scan_buffer_.begin(), scan_buffer_.end(), observation_.ranges.begin());
   scan_time_ = receive_time;
   has_scan_ = true;
@@ -91,7 +93,7 @@ ControlOutput ControlCore::tick(double now) {
   out.stale_scan = !has_scan_ || stale(now, scan_time_, safety.scan_timeout);
   out.stale_odom = !has_odom_ || stale(now, odom_time_, safety.odom_timeout);
   if (has_scan_) {
-    out.min_range = *std::min_element(observation_.ranges.begin(), observation_.ranges.end());
+    out.min_range = nearest_;
     out.collision_risk = out.min_range < safety.collision_risk_distance;
   }
   if (has_odom_ && has_goal_) {

@@ -59,18 +59,26 @@ ScanConverter::ScanConverter(SectorLayout layout) : layout_(layout) {
   SACNAV_DEMAND(layout_.half_width > 0.0 && layout_.range_cap > 0.0);
 }
 
-int ScanConverter::sector_of(double robot_angle) const {
-  // Offset from the first sector centre, in [-half_width, 2 pi - half_width).
+namespace {
+constexpr double kAngleSlack = 1e-9;  // radians
+}  // namespace
+
+int ScanConverter::nearest_sector(double robot_angle, double& distance) const {
+  const double widest = layout_.sectors > 1 ? 0.5 * layout_.spacing : kPi;
+  // Offset from the first sector centre, in [-widest, 2 pi - widest).
   double offset = wrap_angle(robot_angle - layout_.first_angle);
-  if (offset < -layout_.half_width) offset += 2.0 * kPi;
+  if (offset < -widest) offset += 2.0 * kPi;
   const long k = layout_.spacing > 0.0 ? std::lround(offset / layout_.spacing) : 0;
   if (k < 0 || k >= layout_.sectors) return -1;
-  if (std::abs(offset - static_cast<double>(k) * layout_.spacing) > layout_.half_width) return -1;
+  distance = std::abs(offset - static_cast<double>(k) * layout_.spacing);
+  // A beam exactly on the boundary of two sectors (0 degrees for the paper's sensor) belongs to
+  // the one lround picked; without the slack, rounding could leave it in neither.
+  if (distance > widest + kAngleSlack) return -1;
   return static_cast<int>(k);
 }
 
-ScanCheck ScanConverter::convert(const LaserScanView& scan, double mounting_yaw,
-                                 double* sectors) const {
+ScanCheck ScanConverter::convert(const LaserScanView& scan, double mounting_yaw, double* sectors,
+                                 double* nearest) const {
   // Reject unusable metadata before touching the output.
   if (scan.count == 0 || scan.ranges == nullptr) return ScanCheck::kEmpty;
   if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) ||
@@ -87,12 +95,13 @@ ScanCheck ScanConverter::convert(const LaserScanView& scan, double mounting_yaw,
   const double too_close = std::min(scan.range_min, cap);
   const double start = mounting_yaw + scan.angle_min;
   std::size_t usable = 0;
+  double field_min = cap;
   for (std::size_t i = 0; i < scan.count; ++i) {
     const double r = scan.ranges[i];
     if (std::isnan(r)) continue;
-    const int k = sector_of(start + static_cast<double>(i) * scan.angle_increment);
+    double distance = 0.0;
+    const int k = nearest_sector(start + static_cast<double>(i) * scan.angle_increment, distance);
     if (k < 0) continue;
-    ++usable;
     // Map the reading to a distance per REP 117, then keep the sector minimum.
     double reading;
     if (r > scan.range_max) {
@@ -102,8 +111,12 @@ ScanCheck ScanConverter::convert(const LaserScanView& scan, double mounting_yaw,
     } else {
       reading = std::clamp(r, 0.0, cap);
     }
+    field_min = std::min(field_min, reading);
+    if (distance > layout_.half_width + kAngleSlack) continue;
+    ++usable;
     sectors[k] = std::min(sectors[k], reading);
   }
+  if (nearest != nullptr) *nearest = field_min;
   return usable > 0 ? ScanCheck::kOk : ScanCheck::kNoUsableBeams;
 }
 

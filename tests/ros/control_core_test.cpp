@@ -232,6 +232,24 @@ TEST_F(ControlCoreTest, CollisionRiskIsReportedAndOptionallyStops) {
   EXPECT_EQ(out.command.v, 0.0);
 }
 
+TEST_F(ControlCoreTest, CollisionRiskSeesBetweenNarrowSectors) {
+  // One beam per sector (sector_half_width_deg 0.5, as for policies trained on single rays): an
+  // obstacle straight ahead, between the sector centres at -10 and +10 degrees, is not in the
+  // policy's observation but is still a collision risk.
+  for (std::size_t i = 175; i < 186; ++i) ranges_[i] = -std::numeric_limits<float>::infinity();
+  PlannerNodeConfig narrow;
+  narrow.sector_half_width_deg = 0.5;
+  ScriptedPolicy policy;
+  ControlCore core(narrow, policy);
+  ASSERT_EQ(core.on_scan(scan_, 0.0, 0.0), ScanCheck::kOk);
+  core.on_odom({}, 0.0);
+  core.set_goal({2.0, 0.0});
+  const ControlOutput out = core.tick(0.1);
+  for (double r : core.sectors()) EXPECT_NEAR(r, 2.0, 1e-6);
+  EXPECT_TRUE(out.collision_risk);
+  EXPECT_NEAR(out.min_range, 0.12, 1e-6);
+}
+
 TEST_F(ControlCoreTest, ShutdownStopsForGood) {
   feed(0.0);
   core_.set_goal({2.0, 0.0});

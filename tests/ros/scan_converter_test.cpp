@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -96,6 +98,29 @@ TEST(ScanConverter, SectorBoundariesFollowTheHalfWidth) {
   EXPECT_NEAR(sectors[6], 1.0, 1e-6);
   ASSERT_EQ(paper_converter(2.0).convert(scan.get(), 0.0, sectors.data()), ScanCheck::kOk);
   EXPECT_NEAR(sectors[6], 3.0, 1e-6);  // outside a 2-degree half width
+}
+
+TEST(ScanConverter, NearestCoversTheFieldOfViewWhateverTheSectorWidth) {
+  DenseScan scan(3.0f);
+  scan.ranges[scan.at(0.0)] = -kInf;   // straight ahead, between the centres at -10 and +10
+  scan.ranges[scan.at(120.0)] = 0.3f;  // outside the front 180 degrees (+-90 plus half a spacing)
+  std::vector<double> sectors(10);
+  double nearest = -1.0;
+  // One beam per sector (as in training): the obstacle ahead is in no sector, but in `nearest`.
+  ASSERT_EQ(paper_converter(0.5).convert(scan.get(), 0.0, sectors.data(), &nearest),
+            ScanCheck::kOk);
+  for (double r : sectors) EXPECT_NEAR(r, 3.0, 1e-6);
+  EXPECT_NEAR(nearest, 0.12, 1e-6);  // -Inf: closer than range_min
+  // Default sectors tile the field of view: the same reading lands in a sector too.
+  ASSERT_EQ(paper_converter().convert(scan.get(), 0.0, sectors.data(), &nearest), ScanCheck::kOk);
+  EXPECT_NEAR(nearest, 0.12, 1e-6);
+  EXPECT_NEAR(*std::min_element(sectors.begin(), sectors.end()), 0.12, 1e-6);
+  // Nothing in the field of view: the cap.
+  DenseScan clear(kInf);
+  clear.ranges[clear.at(120.0)] = 0.3f;
+  ASSERT_EQ(paper_converter(0.5).convert(clear.get(), 0.0, sectors.data(), &nearest),
+            ScanCheck::kOk);
+  EXPECT_NEAR(nearest, 3.5, 1e-6);
 }
 
 TEST(ScanConverter, MountingYawRotatesBeamsIntoTheRobotFrame) {

@@ -28,9 +28,12 @@ struct ControlOutput {
   ControlState state{ControlState::kWaitingForInput};
   bool stale_scan{true};
   bool stale_odom{true};
-  bool collision_risk{false};  ///< a sector reading is below collision_risk_distance
+  bool collision_risk{false};  ///< min_range is below collision_risk_distance
   double goal_distance{-1.0};  ///< metres, -1 without goal or odometry
-  double min_range{-1.0};      ///< metres, smallest sector reading, -1 without scan
+  /// metres, smallest reading in the policy's field of view (ScanConverter::convert's `nearest`:
+  /// every beam within half a sector spacing of a sector centre, even with narrow sectors), -1
+  /// without scan
+  double min_range{-1.0};
 };
 
 class ControlCore {
@@ -67,6 +70,7 @@ class ControlCore {
   ScanConverter converter_;
   Observation observation_;
   std::vector<double> scan_buffer_;  // conversion target, copied on success
+  double nearest_{0.0};              // field-of-view minimum of the last accepted scan
   Pose2 pose_;
   Vec2 goal_;
   double scan_time_{0.0};

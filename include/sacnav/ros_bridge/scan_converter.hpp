@@ -53,14 +53,21 @@ class ScanConverter {
   /// Writes layout().sectors readings to `sectors` and returns kOk. A scan with bad metadata, or
   /// without a single non-NaN beam inside a sector, is rejected (the reason is returned and the
   /// contents of `sectors` are then unspecified): an all-NaN scan must not look like free space.
-  ScanCheck convert(const LaserScanView& scan, double mounting_yaw, double* sectors) const;
+  /// `nearest`, if given, receives the smallest reading (same mapping) over every non-NaN beam in
+  /// the field of view the sectors would tile at their widest (within half a spacing of a sector
+  /// centre), whatever half_width is: with narrow sectors (one beam each, to match training) an
+  /// obstacle between two sector centres is not in `sectors` but is in `nearest`.
+  ScanCheck convert(const LaserScanView& scan, double mounting_yaw, double* sectors,
+                    double* nearest = nullptr) const;
 
   const SectorLayout& layout() const { return layout_; }
   /// Robot-frame centre angle of sector k, radians.
   double sector_angle(int k) const { return layout_.first_angle + k * layout_.spacing; }
 
  private:
-  int sector_of(double robot_angle) const;
+  // Nearest sector centre k of a robot-frame angle and the angular distance to it; -1 outside
+  // the widest field of view.
+  int nearest_sector(double robot_angle, double& distance) const;
   SectorLayout layout_;
 };
 
