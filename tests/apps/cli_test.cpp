@@ -136,6 +136,28 @@ TEST(Cli, RenderWritesPng) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
+// The README's main job without its training part: every scene drawn and driven, and every
+// policy committed under models/ reaches its scene's goal from the fixed start.
+TEST(Cli, DemoWithoutTrainingDrivesEveryScene) {
+  const std::string out = ::testing::TempDir() + "/demo";
+  const CommandResult r = run_sacnav("demo --no-train --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  int policies = 0;
+  std::istringstream lines(r.out);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.find(".sacnav") == std::string::npos || line.find("steps") == std::string::npos) {
+      continue;
+    }
+    ++policies;
+    EXPECT_NE(line.find(" goal "), std::string::npos) << line;
+  }
+  EXPECT_GE(policies, 1) << r.out;
+  for (const char* name : {"obstacle_free", "u_shape", "lab"}) {
+    EXPECT_GT(slurp(out + "/scenes/" + name + ".png").size(), 8u) << name;
+  }
+}
+
 TEST(Cli, DriveWritesTrajectoryAndPicture) {
   const std::string folder = ::testing::TempDir() + "/drive";
   const CommandResult r = run_sacnav("drive --scenario " + scene("obstacle_free") +
