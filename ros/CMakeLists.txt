@@ -114,8 +114,9 @@ target_link_libraries(sacnav_sim PRIVATE sacnav_ros_common sacnav_warnings)
 
 # End-to-end test with a real ROS master (tests/ros/e2e_test.py) on the lab scene: with the
 # committed policy trained on it (models/lab.sacnav, or SACNAV_ROS_E2E_POLICY), else with DWA
-# through hand-placed waypoints. Any other committed policy (models/<scene>.sacnav, first by name)
-# then also drives its own scene from that scene's fixed start, in the same test.
+# through hand-placed waypoints. One other committed policy (models/obstacle_free.sacnav, else the
+# first models/<scene>.sacnav by name) then also drives its own scene from that scene's fixed
+# start, in the same test.
 if(SACNAV_BUILD_TESTS)
   set(SACNAV_ROS_E2E_POLICY "" CACHE FILEPATH "Lab policy for the ROS end-to-end test (empty: auto)")
   set(_e2e_policy "${SACNAV_ROS_E2E_POLICY}")
@@ -133,6 +134,10 @@ if(SACNAV_BUILD_TESTS)
   endif()
   file(GLOB _scene_policies ${PROJECT_SOURCE_DIR}/models/*.sacnav)
   list(SORT _scene_policies)
+  # obstacle_free's policy first when there is one (the most tolerant of sensing differences).
+  if(EXISTS ${PROJECT_SOURCE_DIR}/models/obstacle_free.sacnav)
+    list(PREPEND _scene_policies ${PROJECT_SOURCE_DIR}/models/obstacle_free.sacnav)
+  endif()
   foreach(_policy ${_scene_policies})
     get_filename_component(_scene ${_policy} NAME_WE)
     set(_scene_file ${PROJECT_SOURCE_DIR}/scenarios/paper/${_scene}.yaml)
