@@ -1,7 +1,7 @@
 # configs/reduced.yaml's obstacle_free runs with the paper's own reward (Eq. 11) and episodes of at
 # most 1000 steps: 2 x 64 networks, 300 episodes, 3 seeds, the three algorithms. Evidence for
 # docs/REPRODUCTION.md on what the paper's reward does (on `discrete` SAC with this reward reached
-# the goal in none of its first 269 episodes, so the obstacle scenes use the progress reward).
+# the goal in none of its first 291 episodes, so the obstacle scenes use the progress reward).
 #   sacnav experiment configs/reduced-paper-reward.yaml
 name: reduced-paper-reward
 out: runs

@@ -4,7 +4,7 @@
 # instead of 5, 400 training episodes instead of 800 on the five obstacle scenes (300 on
 # obstacle_free, as in the paper), episodes of at most 500 steps instead of 1000, and the shaped
 # `progress` reward instead of the paper's Eq. 11 (with Eq. 11, SAC reached the
-# goal of `discrete` in none of its first 269 episodes: it learns to face the goal and wait; see
+# goal of `discrete` in none of its first 291 episodes: it learns to face the goal and wait; see
 # docs/REPRODUCTION.md). Runs are ordered scene by scene, so a grid stopped part-way has complete
 # comparisons for the scenes it finished.
 #   sacnav experiment configs/reduced.yaml        (continue later with the same command)
