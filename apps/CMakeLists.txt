@@ -7,6 +7,14 @@ add_executable(sacnav
   eval_commands.cpp
   report_command.cpp
 )
+# The commit the program was built from (results record it), regenerated at every build.
+set(_build_info ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_custom_target(sacnav_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_build_info}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${_build_info} VERBATIM)
+target_sources(sacnav PRIVATE ${_build_info})
+add_dependencies(sacnav sacnav_build_info)
 target_include_directories(sacnav PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sacnav PRIVATE sacnav::core CLI11::CLI11 nlohmann_json::nlohmann_json
                       sacnav_warnings)

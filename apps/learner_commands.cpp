@@ -20,6 +20,9 @@
 #include "sacnav/rl/sac_agent.hpp"
 #include "sacnav/rl/trainer.hpp"
 
+// Defined in the build-time generated build_info.cpp (apps/CMakeLists.txt).
+const char* sacnav_build_commit();
+
 namespace sacnav::apps {
 namespace {
 
@@ -165,18 +168,10 @@ struct TrainArgs {
   bool quiet{false};
 };
 
-/// The source tree's commit when the run starts, with "-dirty" if it had uncommitted changes.
+/// The commit this program was built from, with "-dirty" if its tree had uncommitted changes
+/// (apps/CMakeLists.txt regenerates it at every build).
 std::string git_commit() {
-  std::string cmd = std::string("git -C '") + SACNAV_SOURCE_DIR +
-                    "' describe --always --dirty --abbrev=7 --match none 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return "unknown";
-  char text[64] = {0};
-  const bool ok = std::fgets(text, sizeof text, pipe) != nullptr;
-  pclose(pipe);
-  std::string commit = ok ? std::string(text) : "unknown";
-  while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
-  return commit.empty() ? "unknown" : commit;
+  return sacnav_build_commit();
 }
 
 /// Replay for each algorithm; prioritized replay and the experience pool register here.
