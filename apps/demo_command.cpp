@@ -137,6 +137,18 @@ void add_demo_command(CLI::App& app) {
                      root.c_str());
         std::exit(1);
       }
+      const std::string run = root + "/demo/ep-per-sac/obstacle_free/seed-1";
+      if (path_exists(run + "/evaluation/eval.json")) {
+        const auto result = nlohmann::json::parse(read_text_file(run + "/evaluation/eval.json"));
+        const auto& m = result["episodes"][0]["metrics"];
+        const auto& sampled = result["summary"]["sampled"]["success"];
+        std::printf(
+            "  the fresh policy: %s in %d steps from the fixed start, %.2f m path; goal on %d of "
+            "%d sampled start/goal pairs (%s/policy.sacnav)\n",
+            m["outcome"].get<std::string>().c_str(), m["steps"].get<int>(),
+            m["path_length"].get<double>(), sampled["k"].get<int>(), sampled["n"].get<int>(),
+            run.c_str());
+      }
       run_self({"report", root + "/demo", "-o", a->out + "/report"});
       std::printf("figures: %s/report (curves_obstacle_free.png, paths_obstacle_free.png, ...)\n",
                   a->out.c_str());
