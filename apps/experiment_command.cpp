@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "apps/cli_util.hpp"
@@ -252,32 +253,31 @@ struct RunProgress {
 RunProgress run_progress(const RunSpec& run) {
   RunProgress p;
   std::ifstream in(run.dir + "/episodes.csv");
-  std::string line, header;
-  if (!std::getline(in, header)) return p;
+  std::string line;
+  std::vector<std::string> cells;
+  const auto split = [&cells](const std::string& text) {
+    cells.clear();
+    std::stringstream fields(text);
+    std::string cell;
+    while (std::getline(fields, cell, ',')) cells.push_back(cell);
+  };
+  if (!std::getline(in, line)) return p;
   // Column positions from the header, so that added columns do not break this.
-  int success_column = -1, steps_column = -1, column = 0;
-  std::size_t begin = 0;
-  while (begin <= header.size()) {
-    const std::size_t end = std::min(header.find(',', begin), header.size());
-    const std::string name = header.substr(begin, end - begin);
-    if (name == "success") success_column = column;
-    if (name == "total_steps") steps_column = column;
-    ++column;
-    begin = end + 1;
-  }
+  split(line);
+  const auto column = [&cells](const char* name) {
+    return std::find(cells.begin(), cells.end(), name) - cells.begin();
+  };
+  const std::ptrdiff_t success_column = column("success"), steps_column = column("total_steps");
   std::vector<int> recent;
   while (std::getline(in, line)) {
     ++p.episodes;
-    column = 0;
-    begin = 0;
-    while (begin <= line.size()) {
-      const std::size_t end = std::min(line.find(',', begin), line.size());
-      const std::string cell = line.substr(begin, end - begin);
-      if (column == success_column) recent.push_back(cell == "1" ? 1 : 0);
-      if (column == steps_column) p.steps = std::atoll(cell.c_str());
-      ++column;
-      begin = end + 1;
-    }
+    split(line);
+    const auto at = [&cells](std::ptrdiff_t k) {
+      return k < static_cast<std::ptrdiff_t>(cells.size()) ? cells[static_cast<std::size_t>(k)]
+                                                           : std::string();
+    };
+    recent.push_back(at(success_column) == "1" ? 1 : 0);
+    p.steps = std::atoll(at(steps_column).c_str());
   }
   const std::size_t n = std::min<std::size_t>(10, recent.size());
   int sum = 0;

@@ -20,7 +20,8 @@
 #include "sacnav/rl/sac_agent.hpp"
 #include "sacnav/rl/trainer.hpp"
 
-// Defined in the build-time generated build_info.cpp (apps/CMakeLists.txt).
+// The commit this program was built from, "-dirty" if its tree had uncommitted changes: defined
+// in build_info.cpp, which apps/CMakeLists.txt regenerates at every build.
 const char* sacnav_build_commit();
 
 namespace sacnav::apps {
@@ -168,12 +169,6 @@ struct TrainArgs {
   bool quiet{false};
 };
 
-/// The commit this program was built from, with "-dirty" if its tree had uncommitted changes
-/// (apps/CMakeLists.txt regenerates it at every build).
-std::string git_commit() {
-  return sacnav_build_commit();
-}
-
 /// Replay for each algorithm; prioritized replay and the experience pool register here.
 /// All three algorithms use the replay of src/rl/replay_factory.cpp (uniform sampling for sac),
 /// which also logs capacity, fill and the age of the oldest transition in episodes.csv.
@@ -222,7 +217,7 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
   TrainOptions options;
   options.out_dir = args.out;
   options.config_source = source;
-  options.commit = git_commit();
+  options.commit = sacnav_build_commit();
   options.version = SACNAV_VERSION;
   options.resume = !args.resume.empty();
   options.replay_factory = replay_factory_for(config.algo);

@@ -51,29 +51,26 @@ def main():
     if not root.is_dir():
         sys.exit(f"pick_models.py: {root}: no such folder")
     for scene_dir in sorted(p for p in root.iterdir() if p.is_dir()):
-        best = None
-        for run in sorted(scene_dir.glob("seed-*")):
-            s = summary_of(run)
-            if s is None or not s["goal"]:
-                continue
-            key = (-s["sampled_success"], s["steps"])
-            if best is None or key < best[0]:
-                best = (key, run, s, "policy.sacnav")
-        if best is None and args.sacnav:
-            scenario = json.loads((scene_dir / "seed-1" / "evaluation" / "eval.json").read_text())
-            for run in sorted(scene_dir.glob("seed-*")):
+        runs = sorted(scene_dir.glob("seed-*"))
+        candidates = [(run, summary_of(run), "policy.sacnav") for run in runs]
+        if not any(s and s["goal"] for _, s, _ in candidates) and args.sacnav:
+            scenario = json.loads((runs[0] / "evaluation" / "eval.json").read_text())
+            candidates = []
+            for run in runs:
                 if not (run / "policy_best.sacnav").exists():
                     continue
                 subprocess.run([args.sacnav, "eval", "--policy", str(run / "policy_best.sacnav"),
                                 "--scenario", scenario["scenario_source"], "--sampled", "50",
                                 "--seed", "1000", "--out", str(run / "evaluation_best")],
                                check=True, stdout=subprocess.DEVNULL)
-                s = summary_of(run, "evaluation_best")
-                if s is None or not s["goal"]:
-                    continue
-                key = (-s["sampled_success"], s["steps"])
-                if best is None or key < best[0]:
-                    best = (key, run, s, "policy_best.sacnav")
+                candidates.append((run, summary_of(run, "evaluation_best"), "policy_best.sacnav"))
+        best = None
+        for run, s, policy in candidates:
+            if s is None or not s["goal"]:
+                continue
+            key = (-s["sampled_success"], s["steps"])
+            if best is None or key < best[0]:
+                best = (key, run, s, policy)
         if best is None:
             print(f"| `{scene_dir.name}` | no {args.algo} run reached the goal from the fixed start |")
             continue

@@ -211,19 +211,7 @@ class PoolReplay final : public ExperienceReplay {
   static ReplaySettings resolved(const TrainConfig& config, const std::string& source) {
     ReplaySettings s = config.replay;
     resolve_replay_settings(s, config.algo);
-    validate_replay_settings(s, config.sac.batch_size, source);
-    if (s.per.uniform_actor_batch && config.algo == "sac") {
-      throw InputError(source +
-                       ": key 'replay.per.uniform_actor_batch': true needs prioritized replay "
-                       "(algo per-sac or ep-per-sac); algo sac samples uniformly already");
-    }
-    if (s.per.uniform_actor_batch && s.td_priority.mode == "composite" && s.td_priority.phi > 0.0) {
-      throw InputError(source +
-                       ": key 'replay.per.uniform_actor_batch': true computes the actor term on "
-                       "the uniform batch, so the composite priority's actor term has no value "
-                       "for the prioritized rows: set replay.td_priority.phi to 0 (it is " +
-                       std::to_string(s.td_priority.phi) + ")");
-    }
+    validate_replay_settings(s, config.algo, config.sac.batch_size, source);
     return s;
   }
   static std::int64_t buffer_size(const ReplaySettings& s, const TrainConfig& config) {

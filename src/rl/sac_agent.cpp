@@ -449,8 +449,9 @@ struct SacAgent::Impl {
     const at::Tensor a = u.tanh();
     // log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2u)), stable for large |u|.
     const at::Tensor log1m_a2 = (std::log(2.0) - u - at::softplus(-2.0 * u)).mul_(2.0);
-    const at::Tensor log_prob =
-        (eps.square().mul_(-0.5) - log_std - log1m_a2).sum(1).sub_(0.5 * std::log(kTwoPiConst) * A);
+    const at::Tensor log_prob = (eps.square().mul_(-0.5) - log_std - log1m_a2)
+                                    .sum(1)
+                                    .sub_(0.5 * std::log(kTwoPiConst) * static_cast<double>(A));
     const at::Tensor log_prob_next = log_prob.narrow(0, 0, B);
     const at::Tensor log_prob_pi = log_prob.narrow(0, B, B);
     const at::Tensor a_next = a.narrow(0, 0, B);

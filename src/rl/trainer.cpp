@@ -707,7 +707,8 @@ class Run {
         tp.budget_fraction = budget_fraction();
         double sum = 0.0;
         for (int x : p_.recent_success) sum += x;
-        tp.recent_success = p_.recent_success.empty() ? 0.0 : sum / p_.recent_success.size();
+        tp.recent_success =
+            p_.recent_success.empty() ? 0.0 : sum / static_cast<double>(p_.recent_success.size());
         const double dt = seconds_since(rate_start);
         if (dt > 0.0) tp.updates_per_second = double(agent_->updates() - rate_updates) / dt;
         if (dt > 10.0) {

@@ -1,7 +1,6 @@
 // Runs the sacnav program as a user would: exit codes and messages for good and bad input.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,34 +11,15 @@
 #include <sstream>
 #include <string>
 
+#include "run_sacnav.hpp"
+
 namespace {
 
-struct CommandResult {
-  int code{0};
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using sacnav::test_util::CommandResult;
+using sacnav::test_util::slurp;
 
 CommandResult run_sacnav(const std::string& args) {
-  // Unique per process and call: CTest runs the tests of this file in parallel processes.
-  static int counter = 0;
-  const std::string base =
-      ::testing::TempDir() + "/cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string command =
-      std::string(SACNAV_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err";
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
-  return r;
+  return sacnav::test_util::run_sacnav(args, "cli");
 }
 
 std::string scene(const std::string& name) {

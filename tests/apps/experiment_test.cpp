@@ -2,7 +2,6 @@
 // interruption and resume, bad experiment files.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,37 +12,22 @@
 #include <string>
 #include <thread>
 
+#include "run_sacnav.hpp"
+
 namespace {
 
-bool exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using sacnav::test_util::exists;
+using sacnav::test_util::slurp;
 
 int count_lines(const std::string& path) {
   const std::string text = slurp(path);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
-struct Result {
-  int code{0};
-  std::string out, err;
-};
+using Result = sacnav::test_util::CommandResult;
 
 Result sacnav(const std::string& args) {
-  static int counter = 0;
-  const std::string base =
-      ::testing::TempDir() + "/exp_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const int status = std::system(
-      (std::string(SACNAV_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
+  return sacnav::test_util::run_sacnav(args, "exp");
 }
 
 std::string write_file(const std::string& name, const std::string& text) {

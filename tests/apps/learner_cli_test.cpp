@@ -1,7 +1,6 @@
 // `sacnav train` and `sacnav bench learner` as a user runs them: exit codes, files, messages.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,40 +12,19 @@
 #include <string>
 #include <thread>
 
+#include "run_sacnav.hpp"
+
 namespace {
 
-struct CommandResult {
-  int code{0};
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using sacnav::test_util::exists;
+using sacnav::test_util::slurp;
 
 std::string temp(const std::string& name) {
   return ::testing::TempDir() + "/learner_cli_" + std::to_string(::getpid()) + "_" + name;
 }
 
-CommandResult run(const std::string& args) {
-  static int counter = 0;
-  const std::string base = temp("cmd" + std::to_string(counter++));
-  const std::string command =
-      std::string(SACNAV_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err";
-  const int status = std::system(command.c_str());
-  CommandResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
-  return r;
-}
-
-bool exists(const std::string& path) {
-  struct stat st {};
-  return stat(path.c_str(), &st) == 0;
+sacnav::test_util::CommandResult run(const std::string& args) {
+  return sacnav::test_util::run_sacnav(args, "learner_cli");
 }
 
 const std::string kTiny = "--env pendulum --hidden 16,16 --warmup 100 --eval-every 1 --quiet";

@@ -18,7 +18,9 @@ TEST(ReplaySettings, AutoResolvesToTheAlgorithmPreset) {
   EXPECT_EQ(per.td_priority.mode, "critic");
   EXPECT_EQ(ep.pool.rule, "exploration");
   EXPECT_EQ(ep.td_priority.mode, "composite");
-  for (const ReplaySettings* s : {&sac, &per, &ep}) validate_replay_settings(*s, 256, "test");
+  validate_replay_settings(sac, "sac", 256, "test");
+  validate_replay_settings(per, "per-sac", 256, "test");
+  validate_replay_settings(ep, "ep-per-sac", 256, "test");
 }
 
 TEST(ReplaySettings, ExplicitValuesOverrideThePreset) {
@@ -58,14 +60,14 @@ TEST(ReplaySettings, RejectsUnknownKeysAndBadValuesNamingTheFile) {
   resolve_replay_settings(s, "ep-per-sac");
   s.pool.min_capacity = 100;  // below the batch
   try {
-    validate_replay_settings(s, 256, "run.yaml");
+    validate_replay_settings(s, "ep-per-sac", 256, "run.yaml");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("run.yaml"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("pool.min_capacity"), std::string::npos);
   }
   ReplaySettings unresolved;
-  EXPECT_THROW(validate_replay_settings(unresolved, 256, "run.yaml"), InputError);
+  EXPECT_THROW(validate_replay_settings(unresolved, "ep-per-sac", 256, "run.yaml"), InputError);
 }
 
 TEST(ReplaySettings, DefaultsAreThePresetsDocumented) {

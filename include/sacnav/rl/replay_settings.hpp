@@ -31,9 +31,9 @@ struct ReplaySettings {
 
 /// Replaces "auto" values by the preset of `algo` (sac, per-sac, ep-per-sac).
 void resolve_replay_settings(ReplaySettings& settings, const std::string& algo);
-/// Validates resolved settings (InputError naming `source` and the key). `batch_size` bounds the
-/// pool's smallest capacity from below.
-void validate_replay_settings(const ReplaySettings& settings, int batch_size,
-                              const std::string& source);
+/// Validates resolved settings for `algo` (InputError naming `source` and the key). `batch_size`
+/// bounds the pool's smallest capacity from below.
+void validate_replay_settings(const ReplaySettings& settings, const std::string& algo,
+                              int batch_size, const std::string& source);
 
 }  // namespace sacnav
