@@ -15,6 +15,13 @@ class Policy {
   /// Chooses (omega, v) from the raw observation. Must not allocate for learned policies.
   virtual Action act(const Observation& obs) = 0;
   virtual std::string name() const = 0;
+  /// A policy trained with its own sensor (beams, field of view, range) writes it to `lidar` and
+  /// returns true: the evaluator then runs every scene with that sensor (the simulator can fit any
+  /// lidar). False: the scene's own sensor is used.
+  virtual bool required_lidar(LidarConfig& lidar) const {
+    (void)lidar;
+    return false;
+  }
 };
 
 }  // namespace sacnav
