@@ -5,6 +5,7 @@ add_library(sacnav_core
   sim/scenario.cpp
   sim/sim.cpp
   env/nav_env.cpp
+  env/distance_field.cpp
 )
 add_library(sacnav::core ALIAS sacnav_core)
 target_include_directories(sacnav_core

@@ -18,6 +18,7 @@ sacnav_add_test(geom_test SOURCES geom/shapes_test.cpp)
 sacnav_add_test(sim_test SOURCES sim/scenario_test.cpp sim/sim_test.cpp sim/determinism_test.cpp
                 sim/allocation_test.cpp)
 sacnav_add_test(env_test SOURCES env/nav_env_test.cpp)
+sacnav_add_test(distance_field_test SOURCES env/distance_field_test.cpp)
 
 # Layers with their own test lists.
 foreach(layer render eval planners rl apps ros)
