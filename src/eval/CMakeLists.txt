@@ -4,5 +4,6 @@ target_sources(sacnav_core PRIVATE
   shortest_path.cpp
   statistics.cpp
   evaluator.cpp
+  world_eval.cpp
 )
 target_link_libraries(sacnav_core PRIVATE nlohmann_json::nlohmann_json)

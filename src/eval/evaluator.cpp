@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "eval/eval_json.hpp"
 #include "sacnav/core/error.hpp"
 #include "sacnav/eval/shortest_path.hpp"
 
@@ -75,13 +76,15 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
   int goals = 0;
   int collisions = 0;
   int timeouts = 0;
-  std::vector<double> steps, length, time, ratio, d_omega, d_v, jerk_v, jerk_omega, clearance, barn;
+  std::vector<double> steps, length, time, ratio, d_omega, d_v, jerk_v, jerk_omega, clearance, barn,
+      spl;
   for (const EpisodeMetrics* m : episodes) {
     goals += m->outcome == Outcome::kGoal;
     collisions += m->outcome == Outcome::kCollision;
     timeouts += m->outcome == Outcome::kTimeout;
     clearance.push_back(m->min_clearance);
     barn.push_back(m->barn_score);
+    spl.push_back(m->spl);
     if (m->outcome != Outcome::kGoal) continue;
     steps.push_back(m->steps);
     length.push_back(m->path_length);
@@ -109,6 +112,7 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
   summary.mean_abs_angular_jerk = stats(jerk_omega);
   summary.min_clearance = stats(clearance);
   summary.barn_score = stats(barn);
+  summary.spl = stats(spl);
   return summary;
 }
 
@@ -203,7 +207,8 @@ json to_json(const EvalSummary& s) {
           {"mean_abs_linear_jerk", to_json(s.mean_abs_linear_jerk)},
           {"mean_abs_angular_jerk", to_json(s.mean_abs_angular_jerk)},
           {"min_clearance", to_json(s.min_clearance)},
-          {"barn_score", to_json(s.barn_score)}};
+          {"barn_score", to_json(s.barn_score)},
+          {"spl", to_json(s.spl)}};
 }
 
 json to_json(const EpisodeMetrics& m) {
@@ -220,7 +225,8 @@ json to_json(const EpisodeMetrics& m) {
           {"reference_length", m.reference_length},
           {"path_length_ratio", m.path_length_ratio},
           {"optimal_time", m.optimal_time},
-          {"barn_score", m.barn_score}};
+          {"barn_score", m.barn_score},
+          {"spl", m.spl}};
 }
 
 json to_json(const Trajectory& t) {
@@ -241,18 +247,27 @@ json to_json(const Trajectory& t) {
 
 }  // namespace
 
-std::string eval_result_to_json(const EvalResult& result) {
-  json config = {{"fixed_episodes", result.config.fixed_episodes},
-                 {"sampled_episodes", result.config.sampled_episodes},
-                 {"seed", result.config.seed},
-                 {"confidence", result.config.confidence},
-                 {"bootstrap_resamples", result.config.bootstrap_resamples},
-                 {"clearance_substeps", result.config.clearance_substeps},
-                 {"record_trajectories", result.config.record_trajectories},
-                 {"interval_mean", "percentile bootstrap of the mean"},
-                 {"interval_rate", "Wilson score"}};
-  json episodes = json::array();
-  for (const EpisodeRecord& record : result.episodes) {
+namespace eval_json {
+
+json summary(const EvalSummary& s) {
+  return to_json(s);
+}
+
+json config(const EvalConfig& c) {
+  return {{"fixed_episodes", c.fixed_episodes},
+          {"sampled_episodes", c.sampled_episodes},
+          {"seed", c.seed},
+          {"confidence", c.confidence},
+          {"bootstrap_resamples", c.bootstrap_resamples},
+          {"clearance_substeps", c.clearance_substeps},
+          {"record_trajectories", c.record_trajectories},
+          {"interval_mean", "percentile bootstrap of the mean"},
+          {"interval_rate", "Wilson score"}};
+}
+
+json episodes(const std::vector<EpisodeRecord>& records) {
+  json list = json::array();
+  for (const EpisodeRecord& record : records) {
     json e = {{"set", record.set},
               {"index", record.index},
               {"seed", record.seed},
@@ -260,18 +275,24 @@ std::string eval_result_to_json(const EvalResult& result) {
               {"goal", {{"x", record.goal.x}, {"y", record.goal.y}}},
               {"metrics", to_json(record.metrics)}};
     if (!record.trajectory.poses.empty()) e["trajectory"] = to_json(record.trajectory);
-    episodes.push_back(std::move(e));
+    list.push_back(std::move(e));
   }
+  return list;
+}
+
+}  // namespace eval_json
+
+std::string eval_result_to_json(const EvalResult& result) {
   json root = {{"format", "sacnav-eval-1"},
                {"policy", result.policy},
                {"scenario", result.scenario},
                {"scenario_source", result.scenario_source},
-               {"config", config},
+               {"config", eval_json::config(result.config)},
                {"summary",
                 {{"fixed", to_json(result.fixed)},
                  {"sampled", to_json(result.sampled)},
                  {"all", to_json(result.all)}}},
-               {"episodes", episodes}};
+               {"episodes", eval_json::episodes(result.episodes)}};
   return root.dump(1) + "\n";
 }
 

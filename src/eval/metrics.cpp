@@ -78,6 +78,12 @@ double barn_score(bool success, double optimal_time, double actual_time) {
   return optimal_time / clipped;
 }
 
+double success_weighted_path_length(bool success, double reference_length, double path_length) {
+  if (!success || !std::isfinite(reference_length) || !(reference_length >= 0.0)) return 0.0;
+  const double longer = std::max(path_length, reference_length);
+  return longer > 0.0 ? reference_length / longer : 1.0;
+}
+
 EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajectory& trajectory,
                                        const MetricsReference& reference, double dt) {
   SACNAV_DEMAND(!trajectory.poses.empty());
@@ -108,6 +114,7 @@ EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajector
       success && m.reference_length > 0.0 ? m.path_length / m.reference_length : kNaN;
   m.optimal_time = m.reference_length / reference.v_max;
   m.barn_score = barn_score(success, m.optimal_time, m.duration);
+  m.spl = success_weighted_path_length(success, m.reference_length, m.path_length);
   return m;
 }
 

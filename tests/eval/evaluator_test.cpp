@@ -107,8 +107,25 @@ TEST(Evaluate, StraightPolicyOnTheFixedPairScoresTheOptimum) {
   EXPECT_NEAR(m.shortest_path_length, 2.0, 1e-12);
   EXPECT_NEAR(m.path_length_ratio, 53 * 0.034 / 1.8, 1e-9);
   EXPECT_DOUBLE_EQ(m.barn_score, 0.5);  // at top speed on the shortest path
+  // 53 steps of 0.034 m overshoot the 1.8 m to the goal region's edge by 0.002 m.
+  EXPECT_NEAR(m.spl, 1.8 / (53 * 0.034), 1e-9);
+  EXPECT_NEAR(r.fixed.spl.mean, 1.8 / (53 * 0.034), 1e-9);
   EXPECT_EQ(r.sampled.episodes, 0);
   EXPECT_TRUE(std::isnan(r.sampled.success.rate));
+}
+
+TEST(Summary, SplAveragesOverEveryEpisodeWithFailuresAsZero) {
+  EpisodeMetrics good, slow, crash;
+  good.outcome = slow.outcome = Outcome::kGoal;
+  crash.outcome = Outcome::kCollision;
+  good.spl = 1.0;
+  slow.spl = 0.5;
+  crash.spl = 0.0;
+  Rng rng(1);
+  const EvalSummary s = summarize_episodes({&good, &slow, &crash}, 0.95, 100, rng);
+  EXPECT_EQ(s.spl.n, 3);
+  EXPECT_DOUBLE_EQ(s.spl.mean, 0.5);
+  EXPECT_EQ(s.path_length.n, 2);  // success-only metrics leave the crash out
 }
 
 TEST(Evaluate, SampledPairsAreDeterministicForASeed) {
@@ -168,6 +185,8 @@ TEST(Evaluate, JsonHoldsSummariesEpisodesAndTrajectories) {
   EXPECT_TRUE(k["episodes"][0]["metrics"]["path_length_ratio"].is_null());
   EXPECT_FALSE(k["episodes"][0].contains("trajectory"));
   EXPECT_DOUBLE_EQ(k["summary"]["fixed"]["timeout"]["rate"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(k["summary"]["fixed"]["spl"]["mean"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(k["episodes"][0]["metrics"]["spl"].get<double>(), 0.0);
 }
 
 TEST(EvalConfig, BadValuesAreInputErrors) {

@@ -85,6 +85,16 @@ TEST(BarnScore, FollowsTheChallengeDefinition) {
   EXPECT_DOUBLE_EQ(barn_score(true, std::nan(""), 20.0), 0.0);
 }
 
+TEST(Spl, FollowsAndersonEtAl) {
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(true, 2.0, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(true, 2.0, 4.0), 0.5);
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(true, 3.0, 2.0), 1.0);  // shorter than L*: 1
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(false, 2.0, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(true, std::nan(""), 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(true, 0.0, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(success_weighted_path_length(true, 0.0, 0.5), 0.0);
+}
+
 Trajectory straight_run(int steps, double v, double dt, Outcome outcome) {
   Trajectory t;
   t.goal = {1.0, 0.0};
@@ -115,6 +125,7 @@ TEST(EpisodeMetrics, StraightRunToTheGoalRegion) {
   EXPECT_NEAR(m.path_length_ratio, 1.0, 1e-12);
   EXPECT_NEAR(m.optimal_time, 1.8 / 0.34, 1e-12);
   EXPECT_DOUBLE_EQ(m.barn_score, 0.5);
+  EXPECT_NEAR(m.spl, 1.0, 1e-12);
   EXPECT_DOUBLE_EQ(m.mean_abs_delta_v, 0.0);
   EXPECT_NEAR(m.min_clearance, 1.0 - 0.105, 1e-9);  // the left wall, at the start
 }
@@ -128,6 +139,7 @@ TEST(EpisodeMetrics, FailuresHaveNoRatioAndZeroScore) {
   EXPECT_EQ(m.outcome, Outcome::kTimeout);
   EXPECT_TRUE(std::isnan(m.path_length_ratio));
   EXPECT_DOUBLE_EQ(m.barn_score, 0.0);
+  EXPECT_DOUBLE_EQ(m.spl, 0.0);
   EXPECT_NEAR(m.path_length, 0.03, 1e-12);
 }
 

@@ -65,6 +65,7 @@ struct EvalSummary {
   // Over all episodes:
   SampleSummary min_clearance;  ///< metres
   SampleSummary barn_score;     ///< 0 for failures
+  SampleSummary spl;            ///< success weighted by path length, 0 for failures
 };
 
 struct EvalResult {

@@ -48,6 +48,7 @@ struct EpisodeMetrics {
   double path_length_ratio{0.0};     ///< path_length / reference_length; NaN unless goal reached
   double optimal_time{0.0};          ///< seconds: reference_length / v_max
   double barn_score{0.0};            ///< success * OT / clip(T, 2 OT, 8 OT), in [0, 0.5]
+  double spl{0.0};  ///< success * L* / max(path_length, L*), in [0, 1] (Anderson et al. 2018)
 };
 
 /// Length of the centre's path, metres. Each step is taken as a constant-curvature arc between
@@ -74,6 +75,12 @@ double trajectory_min_clearance(const Scenario& scenario, const Trajectory& traj
 /// BARN Challenge navigation metric: success * optimal_time / clip(actual_time, 2 optimal_time,
 /// 8 optimal_time); 0 on failure or when optimal_time is not positive and finite.
 double barn_score(bool success, double optimal_time, double actual_time);
+
+/// Success weighted by path length (Anderson et al. 2018, "On Evaluation of Embodied Navigation
+/// Agents") for one episode: success * reference / max(path, reference), metres in, [0, 1] out.
+/// 0 on failure or when the reference is not finite (unreachable goal); 1 for a success where
+/// both lengths are 0 (started inside the goal region).
+double success_weighted_path_length(bool success, double reference_length, double path_length);
 
 /// All metrics of one episode. `dt` is the control period, seconds.
 EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajectory& trajectory,
