@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "sacnav/env/distance_field.hpp"
+
 namespace sacnav {
 
 const char* outcome_name(Outcome outcome) {
@@ -35,6 +37,13 @@ void validate_env_config(const EnvConfig& c, const std::string& source) {
   if (!(c.min_separation >= 0.0)) bad("env.min_separation", "must be >= 0", c.min_separation);
   if (!(c.sample_clearance >= 0.0)) bad("env.sample_clearance", "must be >= 0", c.sample_clearance);
   if (c.max_steps < 0) bad("env.max_steps", "must be >= 0 (0 = the scenario's)", c.max_steps);
+  if (!(c.fixed_pair_probability >= 0.0 && c.fixed_pair_probability <= 1.0)) {
+    bad("env.fixed_pair_probability", "must be in [0, 1]", c.fixed_pair_probability);
+  }
+  if (!(r.geodesic_cell >= 0.01 && r.geodesic_cell <= 1.0)) {
+    bad("env.reward.geodesic_cell", "must be in [0.01, 1] m", r.geodesic_cell);
+  }
+  validate_observation_config(c.observation, source);
 }
 
 void normalize_observation(const Observation& obs, double range_max, double distance_scale,
@@ -48,16 +57,59 @@ void normalize_observation(const Observation& obs, double range_max, double dist
   out[n + 1] = static_cast<float>(std::clamp(obs.goal_distance / distance_scale, 0.0, 1.0));
 }
 
-NavEnv::NavEnv(std::shared_ptr<const Scenario> scenario, EnvConfig config)
-    : scenario_(std::move(scenario)), config_(config) {
-  SACNAV_DEMAND(scenario_ != nullptr);
+NavEnv::NavEnv(std::shared_ptr<const Scenario> scenario, EnvConfig config) : config_(config) {
+  SACNAV_DEMAND(scenario != nullptr);
   validate_env_config(config_, "env config");
+  adopt_scenario(std::move(scenario));
+  reset(0);
+}
+
+NavEnv::~NavEnv() = default;
+NavEnv::NavEnv(NavEnv&&) noexcept = default;
+NavEnv& NavEnv::operator=(NavEnv&&) noexcept = default;
+
+void NavEnv::set_scenario(std::shared_ptr<const Scenario> scenario) {
+  SACNAV_DEMAND(scenario != nullptr);
+  adopt_scenario(std::move(scenario));
+}
+
+void NavEnv::adopt_scenario(std::shared_ptr<const Scenario> scenario) {
+  // The preset's sensor: a private copy of the scene where it differs from the scene's lidar.
+  const LidarConfig lidar = observation_lidar(config_.observation, scenario->lidar);
+  if (lidar.beams != scenario->lidar.beams || lidar.angle_min_deg != scenario->lidar.angle_min_deg ||
+      lidar.angle_max_deg != scenario->lidar.angle_max_deg ||
+      lidar.range_max != scenario->lidar.range_max) {
+    auto copy = std::make_shared<Scenario>(*scenario);
+    apply_observation_sensor(config_.observation, *copy);
+    scenario = std::move(copy);
+  }
+  const int rays = static_cast<int>(scenario->geometry.beam_cos.size());
+  const bool same_encoder = encoder_.size() > 0 && scenario_ &&
+                            static_cast<int>(scenario_->geometry.beam_cos.size()) == rays &&
+                            scenario_->lidar.range_max == scenario->lidar.range_max &&
+                            (config_.observation.distance_scale > 0.0 ||
+                             (scenario_->arena_width == scenario->arena_width &&
+                              scenario_->arena_height == scenario->arena_height));
+  scenario_ = std::move(scenario);
   max_steps_ = config_.max_steps > 0 ? config_.max_steps : scenario_->max_steps;
-  distance_scale_ = std::hypot(scenario_->arena_width, scenario_->arena_height);
-  obs_.ranges.assign(scenario_->geometry.beam_cos.size(), 0.0);
+  obs_.ranges.assign(static_cast<std::size_t>(rays), 0.0);
   start_ = scenario_->start;
   goal_ = scenario_->goal;
-  reset(0);
+  if (!same_encoder) {
+    encoder_ = ObservationEncoder(config_.observation, rays, scenario_->lidar.range_max,
+                                  std::hypot(scenario_->arena_width, scenario_->arena_height),
+                                  scenario_->robot);
+  }
+}
+
+bool NavEnv::uses_field() const {
+  return config_.reward.preset == RewardPreset::kGeodesic ||
+         (config_.require_reachable && config_.start_goal == StartGoalMode::kSampled);
+}
+
+double NavEnv::goal_potential(Vec2 p) const {
+  if (field_ && field_scenario_ == scenario_.get()) return field_->distance(p);
+  return norm(goal_ - p);
 }
 
 const Observation& NavEnv::reset(std::uint64_t seed) {
@@ -73,6 +125,11 @@ void NavEnv::sample_start_goal() {
   // Rejection sampling: uniform over the arena, kept if free (with the clearance) of every
   // obstacle present at time 0 (start) or ever (goal), and at least min_separation apart.
   constexpr int kAttempts = 10000;
+  if (config_.fixed_pair_probability > 0.0 && rng_.uniform(0.0, 1.0) < config_.fixed_pair_probability) {
+    start_ = s.start;
+    goal_ = s.goal;
+    return;
+  }
   auto free_at = [&](Vec2 p, bool ever) {
     if (ever) {
       for (const Obstacle& o : s.obstacles) {
@@ -85,6 +142,26 @@ void NavEnv::sample_start_goal() {
     }
     return !disc_in_collision(s, p, margin, 0.0);
   };
+  if (config_.require_reachable) {
+    // Goal first (one field propagation per goal), then starts that reach it.
+    constexpr int kGoals = 50, kStartsPerGoal = 200;
+    for (int g = 0; g < kGoals; ++g) {
+      const Vec2 goal{rng_.uniform(-hw, hw), rng_.uniform(-hh, hh)};
+      if (!free_at(goal, true)) continue;
+      field_->set_goal(goal);
+      for (int attempt = 0; attempt < kStartsPerGoal; ++attempt) {
+        const Vec2 start{rng_.uniform(-hw, hw), rng_.uniform(-hh, hh)};
+        if (norm(goal - start) < config_.min_separation) continue;
+        if (!free_at(start, false) || !field_->reachable(start)) continue;
+        start_ = {start.x, start.y, rng_.uniform(-kPi, kPi)};
+        goal_ = goal;
+        return;
+      }
+    }
+    throw InputError(s.source + ": cannot sample a reachable start/goal pair with min_separation " +
+                     std::to_string(config_.min_separation) + " m in " +
+                     std::to_string(kGoals * kStartsPerGoal) + " attempts");
+  }
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const Vec2 start{rng_.uniform(-hw, hw), rng_.uniform(-hh, hh)};
     const Vec2 goal{rng_.uniform(-hw, hw), rng_.uniform(-hh, hh)};
@@ -102,15 +179,26 @@ void NavEnv::sample_start_goal() {
 }
 
 const Observation& NavEnv::reset() {
+  // The distance field of this world (robot radius inflated), rebuilt only when the world changes.
+  if (uses_field() && field_scenario_ != scenario_.get()) {
+    field_ = std::make_unique<GeodesicField>(*scenario_, scenario_->robot.radius,
+                                             config_.reward.geodesic_cell);
+    field_scenario_ = scenario_.get();
+  }
   if (config_.start_goal == StartGoalMode::kSampled) {
     sample_start_goal();
   } else {
     start_ = scenario_->start;
     goal_ = scenario_->goal;
   }
+  if (field_ && field_scenario_ == scenario_.get()) field_->set_goal(goal_);
   reset_state(*scenario_, state_, start_, rng_);
   update_observation();
-  previous_distance_ = obs_.goal_distance;
+  encoder_.reset();
+  encoder_.push(obs_, Action{});
+  previous_distance_ = config_.reward.preset == RewardPreset::kGeodesic
+                           ? goal_potential({state_.pose.x, state_.pose.y})
+                           : obs_.goal_distance;
   return obs_;
 }
 
@@ -121,13 +209,10 @@ void NavEnv::update_observation() {
   obs_.goal_angle = wrap_angle(std::atan2(to_goal.y, to_goal.x) - state_.pose.yaw);
 }
 
-void NavEnv::normalized_observation(float* out) const {
-  normalize_observation(obs_, scenario_->lidar.range_max, distance_scale_, out);
-}
-
 StepResult NavEnv::step(Action action) {
   sacnav::step(*scenario_, state_, action, rng_);
   update_observation();
+  encoder_.push(obs_, Action{state_.omega, state_.v});
   const RewardConfig& r = config_.reward;
   StepResult result;
 
@@ -154,8 +239,13 @@ StepResult NavEnv::step(Action action) {
         std::abs(obs_.goal_angle) <= window ? r.heading_reward : -r.heading_reward;
     result.reward = terminal + heading;
   } else {
-    const double progress = previous_distance_ - obs_.goal_distance;
-    result.reward = terminal + r.progress_gain * progress - r.step_cost;
+    // Potential-based shaping on the Euclidean (progress) or geodesic distance to the goal.
+    const double distance = r.preset == RewardPreset::kGeodesic
+                                ? goal_potential({state_.pose.x, state_.pose.y})
+                                : obs_.goal_distance;
+    result.reward = terminal + r.progress_gain * (previous_distance_ - distance) - r.step_cost;
+    previous_distance_ = distance;
+    return result;
   }
   previous_distance_ = obs_.goal_distance;
   return result;

@@ -15,8 +15,13 @@ namespace {
 constexpr int kMaxActions = 8;
 constexpr char kPolicyMagic[8] = {'S', 'A', 'C', 'N', 'A', 'V', 'P', '1'};
 
-std::uint64_t fnv1a(const char* data, std::size_t size) {
-  std::uint64_t h = 1469598103934665603ULL;
+// Version 1 files were written with a non-standard offset basis (a digit missing); version 2
+// uses FNV-1a 64 as specified.
+constexpr std::uint64_t kFnvOffsetV1 = 1469598103934665603ULL;
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
+
+std::uint64_t fnv1a(const char* data, std::size_t size, std::uint64_t offset = kFnvOffset) {
+  std::uint64_t h = offset;
   for (std::size_t i = 0; i < size; ++i) {
     h ^= static_cast<unsigned char>(data[i]);
     h *= 1099511628211ULL;
@@ -62,6 +67,20 @@ void check_weights(const MlpWeights& w, int action_dim, const std::string& sourc
   }
 }
 
+RobotConfig command_limits(const PolicyFile& file) {
+  RobotConfig robot;
+  robot.omega_min = file.action_low[0];
+  robot.omega_max = file.action_high[0];
+  robot.v_min = file.action_dim > 1 ? file.action_low[1] : 0.0;
+  robot.v_max = file.action_dim > 1 ? file.action_high[1] : 0.0;
+  return robot;
+}
+
+ObservationEncoder make_encoder(const PolicyFile& file) {
+  return ObservationEncoder(file.observation, file.beams, file.range_max, file.distance_scale,
+                            command_limits(file));
+}
+
 }  // namespace
 
 void dense_forward(const float* x, int in, const float* weight, const float* bias, int out,
@@ -73,13 +92,22 @@ void save_policy_file(const std::string& path, const PolicyFile& file) {
   check_weights(file.actor, file.action_dim, path);
   nlohmann::json header;
   header["format"] = "sacnav-policy";
-  header["version"] = 1;
+  header["version"] = 2;
   header["layers"] = file.actor.sizes;
   header["activation"] = "relu";
   header["action_dim"] = file.action_dim;
-  header["observation"] = {{"beams", file.beams},
+  const ObservationConfig& o = file.observation;
+  header["observation"] = {{"preset", observation_preset_name(o.preset)},
+                           {"beams", file.beams},
+                           {"angle_min_deg", file.angle_min_deg},
+                           {"angle_max_deg", file.angle_max_deg},
                            {"range_max", file.range_max},
-                           {"distance_scale", file.distance_scale}};
+                           {"distance_scale", file.distance_scale},
+                           {"sectors", o.sectors > 0 ? std::min(o.sectors, file.beams) : file.beams},
+                           {"saturating_distance", o.saturating_distance},
+                           {"goal_sincos", o.goal_sincos},
+                           {"previous_action", o.previous_action},
+                           {"stacked_scans", o.stacked_scans}};
   header["action"] = {{"low", file.action_low}, {"high", file.action_high}};
   header["metadata"] = nlohmann::json::parse(file.metadata_json);
   const std::string text = header.dump();
@@ -106,6 +134,10 @@ PolicyFile parse_policy_file(const std::string& bytes, const std::string& source
     throw InputError(source + ": truncated policy file");
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  if (bytes.size() > (std::size_t{1} << 31)) {
+    throw InputError(source + ": " + std::to_string(bytes.size()) +
+                     " bytes is too large for a policy file (limit 2 GiB)");
+  }
   const std::string text = r.string();
   nlohmann::json h;
   try {
@@ -115,15 +147,38 @@ PolicyFile parse_policy_file(const std::string& bytes, const std::string& source
   }
   PolicyFile file;
   try {
-    if (h.at("format") != "sacnav-policy" || h.at("version") != 1) {
+    if (h.at("format") != "sacnav-policy" || (h.at("version") != 1 && h.at("version") != 2)) {
       throw InputError(source + ": unsupported policy format/version " + h.at("format").dump() +
-                       " " + h.at("version").dump());
+                       " " + h.at("version").dump() + " (this sacnav reads versions 1 and 2)");
     }
+    file.version = h.at("version").get<int>();
     file.actor.sizes = h.at("layers").get<std::vector<int>>();
     file.action_dim = h.at("action_dim").get<int>();
-    file.beams = h.at("observation").at("beams").get<int>();
-    file.range_max = h.at("observation").at("range_max").get<double>();
-    file.distance_scale = h.at("observation").at("distance_scale").get<double>();
+    const nlohmann::json& o = h.at("observation");
+    file.beams = o.at("beams").get<int>();
+    file.range_max = o.at("range_max").get<double>();
+    file.distance_scale = o.at("distance_scale").get<double>();
+    file.observation = ObservationConfig{};
+    if (file.version >= 2) {
+      const std::string preset = o.at("preset").get<std::string>();
+      if (preset != "paper" && preset != "generalist") {
+        throw InputError(source + ": observation.preset = '" + preset +
+                         "': unknown (paper, generalist)");
+      }
+      file.observation.preset =
+          preset == "generalist" ? ObservationPreset::kGeneralist : ObservationPreset::kPaper;
+      file.sensor_known = true;
+      file.angle_min_deg = o.at("angle_min_deg").get<double>();
+      file.angle_max_deg = o.at("angle_max_deg").get<double>();
+      file.observation.lidar_beams = file.beams;
+      file.observation.range_max = file.range_max;
+      file.observation.distance_scale = file.distance_scale;
+      file.observation.sectors = o.at("sectors").get<int>();
+      file.observation.saturating_distance = o.at("saturating_distance").get<bool>();
+      file.observation.goal_sincos = o.at("goal_sincos").get<bool>();
+      file.observation.previous_action = o.at("previous_action").get<bool>();
+      file.observation.stacked_scans = o.at("stacked_scans").get<int>();
+    }
     file.action_low = h.at("action").at("low").get<std::vector<double>>();
     file.action_high = h.at("action").at("high").get<std::vector<double>>();
     file.metadata_json = h.value("metadata", nlohmann::json::object()).dump();
@@ -147,14 +202,24 @@ PolicyFile parse_policy_file(const std::string& bytes, const std::string& source
     throw InputError(source + ": policy file has " + std::to_string(r.remaining()) +
                      " bytes after the weights, expected 8 (truncated or corrupted)");
   }
-  if (fnv1a(bytes.data(), bytes.size() - 8) != stored) {
+  const std::uint64_t offset = file.version >= 2 ? kFnvOffset : kFnvOffsetV1;
+  if (fnv1a(bytes.data(), bytes.size() - 8, offset) != stored) {
     throw InputError(source + ": policy file checksum mismatch (corrupted)");
   }
   check_weights(file.actor, file.action_dim, source);
-  if (file.beams < 1 || file.actor.sizes.front() != file.beams + 2) {
-    throw InputError(source + ": observation has " + std::to_string(file.beams) +
-                     " beams but the network takes " + std::to_string(file.actor.sizes.front()) +
-                     " inputs (expected beams + 2)");
+  if (file.beams < 1 || file.beams > 4096) {
+    throw InputError(source + ": observation.beams = " + std::to_string(file.beams) +
+                     ": must be in [1, 4096]");
+  }
+  const ObservationConfig& oc = file.observation;
+  if (oc.sectors < 1 && file.version >= 2) {
+    throw InputError(source + ": observation.sectors = " + std::to_string(oc.sectors) +
+                     ": must be >= 1");
+  }
+  if (oc.sectors > file.beams || oc.stacked_scans < 1 || oc.stacked_scans > 16) {
+    throw InputError(source + ": observation.sectors = " + std::to_string(oc.sectors) +
+                     ", stacked_scans = " + std::to_string(oc.stacked_scans) +
+                     ": need 1 <= sectors <= beams and 1 <= stacked_scans <= 16");
   }
   if (static_cast<int>(file.action_low.size()) != file.action_dim ||
       static_cast<int>(file.action_high.size()) != file.action_dim) {
@@ -167,6 +232,12 @@ PolicyFile parse_policy_file(const std::string& bytes, const std::string& source
   }
   if (!(file.range_max > 0.0) || !(file.distance_scale > 0.0)) {
     throw InputError(source + ": observation.range_max and distance_scale must be > 0");
+  }
+  const int inputs = make_encoder(file).size();
+  if (file.actor.sizes.front() != inputs) {
+    throw InputError(source + ": observation (" + observation_preset_name(oc.preset) + ", " +
+                     std::to_string(file.beams) + " beams) makes " + std::to_string(inputs) +
+                     " inputs but the network takes " + std::to_string(file.actor.sizes.front()));
   }
   return file;
 }
@@ -182,6 +253,12 @@ std::unique_ptr<Policy> load_policy(const std::string& path) {
 MlpPolicy::MlpPolicy(PolicyFile file) : file_(std::move(file)) {
   check_weights(file_.actor, file_.action_dim, "policy");
   if (file_.action_dim > kMaxActions) throw InputError("policy: at most 8 action dimensions");
+  encoder_ = make_encoder(file_);
+  if (encoder_.size() != file_.actor.sizes.front()) {
+    throw InputError("policy: the observation makes " + std::to_string(encoder_.size()) +
+                     " inputs but the network takes " +
+                     std::to_string(file_.actor.sizes.front()));
+  }
   const int widest = *std::max_element(file_.actor.sizes.begin(), file_.actor.sizes.end());
   input_.assign(static_cast<std::size_t>(file_.actor.sizes.front()), 0.0f);
   buffer_a_.assign(static_cast<std::size_t>(widest), 0.0f);
@@ -210,7 +287,10 @@ Action MlpPolicy::act(const Observation& obs) {
     throw InputError("policy expects " + std::to_string(file_.beams) + " range readings, got " +
                      std::to_string(obs.ranges.size()));
   }
-  normalize_observation(obs, file_.range_max, file_.distance_scale, input_.data());
+  if (fresh_) encoder_.reset();
+  encoder_.push(obs, fresh_ ? Action{} : previous_);
+  fresh_ = false;
+  encoder_.write(input_.data());
   float a[kMaxActions];
   act_normalized(input_.data(), a);
   Action action;
@@ -220,7 +300,22 @@ Action MlpPolicy::act(const Observation& obs) {
   };
   action.omega = scale(0);
   action.v = file_.action_dim > 1 ? scale(1) : 0.0;
+  previous_ = action;
   return action;
+}
+
+void MlpPolicy::reset() {
+  fresh_ = true;
+  previous_ = Action{};
+}
+
+bool MlpPolicy::required_lidar(LidarConfig& lidar) const {
+  if (!file_.sensor_known) return false;
+  lidar.beams = file_.beams;
+  lidar.angle_min_deg = file_.angle_min_deg;
+  lidar.angle_max_deg = file_.angle_max_deg;
+  lidar.range_max = file_.range_max;
+  return true;
 }
 
 }  // namespace sacnav

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "rl/binary_io.hpp"
+#include "sacnav/env/scenario_paths.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/sim/scenario.hpp"
 
@@ -73,8 +74,37 @@ NavTrainingEnv::NavTrainingEnv(std::shared_ptr<const Scenario> scenario, const E
   env_.rng().reseed(seed);
 }
 
+NavTrainingEnv::NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worlds,
+                               const EnvConfig& config, std::uint64_t seed)
+    : worlds_(std::move(worlds)), env_(worlds_.at(0), config) {
+  env_.rng().reseed(seed);
+}
+
 void NavTrainingEnv::reset() {
+  // One world: the env's stream is exactly the single-scene trainer's.
+  if (worlds_.size() > 1) env_.set_scenario(worlds_[env_.rng().below(worlds_.size())]);
   env_.reset();
+}
+
+std::vector<std::shared_ptr<const Scenario>> load_training_worlds(const TrainConfig& config) {
+  std::vector<std::shared_ptr<const Scenario>> worlds;
+  auto add = [&](Scenario scenario) {
+    apply_observation_sensor(config.nav.observation, scenario);
+    worlds.push_back(std::make_shared<const Scenario>(std::move(scenario)));
+  };
+  std::string list = config.scenario;
+  if (!config.worlds.paths.empty()) list += (list.empty() ? "" : ",") + config.worlds.paths;
+  if (!list.empty()) {
+    for (const std::string& path : expand_scenario_paths(list, "scenario")) {
+      add(load_scenario(path));
+    }
+  }
+  for (int i = 0; i < config.worlds.count; ++i) {
+    add(generate_world(config.worlds.generator,
+                       static_cast<std::uint64_t>(config.worlds.seed_begin + i)));
+  }
+  if (worlds.empty()) throw InputError("scenario: env nav needs a scenario or worlds.count > 0");
+  return worlds;
 }
 
 TrainingEnv::Step NavTrainingEnv::step(const float* action) {
@@ -132,11 +162,36 @@ std::unique_ptr<ExperienceReplay> make_uniform_replay(int obs_dim, int action_di
 // ---------------------------------------------------------------------------------------------
 // Configuration.
 
+const std::vector<std::string>& algorithm_names() {
+  static const std::vector<std::string> names{"sac", "per-sac", "ep-per-sac"};
+  return names;
+}
+
 void validate_train_config(const TrainConfig& c, const std::string& source) {
   auto bad = [&](const std::string& key, const std::string& value, const std::string& why) {
     throw InputError(source + ": " + key + " = " + value + ": " + why);
   };
-  if (c.env == "nav" && c.scenario.empty()) bad("scenario", "''", "env nav needs a scenario file");
+  const auto& algos = algorithm_names();
+  if (std::find(algos.begin(), algos.end(), c.algo) == algos.end()) {
+    std::string allowed;
+    for (const std::string& a : algos) allowed += (allowed.empty() ? "" : ", ") + a;
+    bad("algo", "'" + c.algo + "'", "unknown algorithm (allowed: " + allowed + ")");
+  }
+  if (c.env != "nav" && c.env != "pendulum") bad("env", "'" + c.env + "'", "allowed: nav, pendulum");
+  if (c.env == "nav" && c.scenario.empty() && c.worlds.paths.empty() && c.worlds.count == 0) {
+    bad("scenario", "''", "env nav needs a scenario file, folder or list, or worlds.count > 0");
+  }
+  if (c.worlds.count < 0 || c.worlds.count > 100000) {
+    bad("worlds.count", std::to_string(c.worlds.count), "must be in [0, 100000]");
+  }
+  if (c.worlds.count > 0) {
+    if (c.worlds.seed_begin < 0 || c.worlds.seed_begin + c.worlds.count > kFirstHeldOutWorldSeed) {
+      bad("worlds.seed_begin", std::to_string(c.worlds.seed_begin),
+          "training worlds must use seeds [0, " + std::to_string(kFirstHeldOutWorldSeed) +
+              "): larger seeds are held out for validation and test sets");
+    }
+    validate_generator_config(c.worlds.generator, source + " (worlds.generator)");
+  }
   if (c.episodes < 0) bad("episodes", std::to_string(c.episodes), "must be >= 0");
   if (c.steps < 0) bad("steps", std::to_string(c.steps), "must be >= 0");
   if (c.episodes == 0 && c.steps == 0) bad("episodes", "0", "give a budget: episodes or steps");
@@ -351,8 +406,8 @@ class Run {
  private:
   std::unique_ptr<TrainingEnv> make_env(std::uint64_t seed) const {
     if (config_.env == "pendulum") return std::make_unique<PendulumEnv>(seed);
-    if (!scenario_) scenario_ = std::make_shared<const Scenario>(load_scenario(config_.scenario));
-    return std::make_unique<NavTrainingEnv>(scenario_, config_.nav, seed);
+    if (worlds_.empty()) worlds_ = load_training_worlds(config_);
+    return std::make_unique<NavTrainingEnv>(worlds_, config_.nav, seed);
   }
 
   bool budget_reached() const {
@@ -367,7 +422,7 @@ class Run {
 
   void start_files() {
     write_file_atomic(dir_ + "/config.yaml", config_to_yaml(config_));
-    if (scenario_) write_file_atomic(dir_ + "/scenario.yaml", scenario_to_yaml(*scenario_));
+    if (worlds_.size() == 1) write_file_atomic(dir_ + "/scenario.yaml", scenario_to_yaml(*worlds_[0]));
     std::string header =
         "episode,steps,return,outcome,success,alpha,entropy,critic_loss,actor_loss,q_mean,"
         "updates,buffer_size,total_steps,total_updates";
@@ -502,6 +557,10 @@ class Run {
       file.beams = s.lidar.beams;
       file.range_max = s.lidar.range_max;
       file.distance_scale = nav->env().distance_scale();
+      file.observation = config_.nav.observation;
+      file.sensor_known = true;
+      file.angle_min_deg = s.lidar.angle_min_deg;
+      file.angle_max_deg = s.lidar.angle_max_deg;
       file.action_low = {s.robot.omega_min, s.robot.v_min};
       file.action_high = {s.robot.omega_max, s.robot.v_max};
     } else {
@@ -744,7 +803,7 @@ class Run {
   TrainConfig config_;
   TrainOptions options_;
   std::string dir_;
-  mutable std::shared_ptr<const Scenario> scenario_;
+  mutable std::vector<std::shared_ptr<const Scenario>> worlds_;
   Rng action_rng_, update_rng_, sample_rng_;
   std::uint64_t eval_seed_{0};
   std::unique_ptr<TrainingEnv> env_;

@@ -8,6 +8,7 @@
 
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/rng.hpp"
+#include "sacnav/env/observation.hpp"
 #include "sacnav/sim/sim.hpp"
 
 namespace sacnav {
@@ -19,6 +20,7 @@ const char* outcome_name(Outcome outcome);
 enum class RewardPreset {
   kPaper,     ///< Eq. 11: R1 terminal (r_g, r_c) + R2 heading term (+C / -C)
   kProgress,  ///< terminal rewards + gain * (distance progress) - step cost (dense, shaped)
+  kGeodesic,  ///< as progress, on the exact-radius geodesic distance to the goal (no trap optima)
 };
 
 /// Reward and termination parameters (the paper leaves r_g, r_c, c_d, c_o, C open; see
@@ -31,12 +33,15 @@ struct RewardConfig {
   double obstacle_threshold{0.13};  ///< c_o, metres: a range reading below it ends the episode
   double heading_reward{1.0};       ///< C (paper preset), per step
   double heading_window_deg{45.0};  ///< |theta| <= this gives +C, else -C (paper: pi/4)
-  double progress_gain{30.0};       ///< progress preset, reward per metre of approach
-  double step_cost{0.05};           ///< progress preset, per step
+  double progress_gain{30.0};       ///< progress/geodesic presets, reward per metre of approach
+  double step_cost{0.05};           ///< progress/geodesic presets, per step
+  double geodesic_cell{0.05};       ///< geodesic preset, metres per distance-field cell
 
   void visit(FieldVisitor& v) {
     v.enumeration("preset", preset,
-                  {{"paper", RewardPreset::kPaper}, {"progress", RewardPreset::kProgress}});
+                  {{"paper", RewardPreset::kPaper},
+                   {"progress", RewardPreset::kProgress},
+                   {"geodesic", RewardPreset::kGeodesic}});
     v.field("goal_reward", goal_reward, "reward");
     v.field("collision_reward", collision_reward, "reward");
     v.field("goal_tolerance", goal_tolerance, "m");
@@ -45,6 +50,7 @@ struct RewardConfig {
     v.field("heading_window_deg", heading_window_deg, "deg");
     v.field("progress_gain", progress_gain, "reward per m");
     v.field("step_cost", step_cost, "reward per step");
+    v.field("geodesic_cell", geodesic_cell, "m");
   }
 };
 
@@ -59,6 +65,9 @@ struct EnvConfig {
   double min_separation{1.0};     ///< metres between sampled start and goal
   double sample_clearance{0.05};  ///< metres of free space beyond the robot radius when sampling
   int max_steps{0};               ///< steps; 0 = use the scenario's max_steps (paper: 1000)
+  double fixed_pair_probability{0.0};  ///< sampled mode: chance of the scene's own pair instead
+  bool require_reachable{false};  ///< sampled mode: the goal reachable from the start (geodesic)
+  ObservationConfig observation;  ///< network input preset (sacnav/env/observation.hpp)
 
   void visit(FieldVisitor& v) {
     v.section("reward", reward);
@@ -67,6 +76,9 @@ struct EnvConfig {
     v.field("min_separation", min_separation, "m");
     v.field("sample_clearance", sample_clearance, "m");
     v.field("max_steps", max_steps, "steps (0 = scenario)");
+    v.field("fixed_pair_probability", fixed_pair_probability, "probability");
+    v.field("require_reachable", require_reachable);
+    v.section("observation", observation);
   }
 };
 void validate_env_config(const EnvConfig& config, const std::string& source);
@@ -90,9 +102,19 @@ struct StepResult {
   Outcome outcome{Outcome::kRunning};
 };
 
+class GeodesicField;
+
 class NavEnv {
  public:
+  /// The env simulates the observation preset's sensor: where it differs from the scene's lidar,
+  /// the env keeps its own copy of the scene with that sensor.
   NavEnv(std::shared_ptr<const Scenario> scenario, EnvConfig config);
+  ~NavEnv();
+  NavEnv(NavEnv&&) noexcept;
+  NavEnv& operator=(NavEnv&&) noexcept;
+  /// Switches to another world (same sensor after the preset is applied); takes effect at the
+  /// next reset().
+  void set_scenario(std::shared_ptr<const Scenario> scenario);
 
   /// Reseeds the env's generator with `seed`, then reset().
   const Observation& reset(std::uint64_t seed);
@@ -102,9 +124,10 @@ class NavEnv {
   StepResult step(Action action);
 
   const Observation& observation() const { return obs_; }
-  /// Writes the normalized observation (observation_size() floats).
-  void normalized_observation(float* out) const;
-  int observation_size() const { return static_cast<int>(obs_.ranges.size()) + 2; }
+  /// Writes the network input of the observation preset (observation_size() floats).
+  void normalized_observation(float* out) const { encoder_.write(out); }
+  int observation_size() const { return encoder_.size(); }
+  const ObservationEncoder& encoder() const { return encoder_; }
   static constexpr int kActionSize = 2;  ///< (omega, v)
 
   const Scenario& scenario() const { return *scenario_; }
@@ -113,13 +136,21 @@ class NavEnv {
   Pose2 start() const { return start_; }
   Vec2 goal() const { return goal_; }
   int max_steps() const { return max_steps_; }
-  double distance_scale() const { return distance_scale_; }
+  double distance_scale() const { return encoder_.distance_scale(); }
   Rng& rng() { return rng_; }
+  /// Geodesic distance from `p` to the current goal (geodesic preset or require_reachable), else
+  /// the Euclidean distance; metres.
+  double goal_potential(Vec2 p) const;
 
  private:
   void update_observation();
   void sample_start_goal();
+  void adopt_scenario(std::shared_ptr<const Scenario> scenario);
+  bool uses_field() const;
   std::shared_ptr<const Scenario> scenario_;
+  std::unique_ptr<GeodesicField> field_;  ///< built per world, goal set per episode
+  const Scenario* field_scenario_{nullptr};
+  ObservationEncoder encoder_;
   EnvConfig config_;
   Rng rng_;
   SimState state_;
@@ -127,7 +158,6 @@ class NavEnv {
   Pose2 start_;
   Vec2 goal_;
   int max_steps_{1000};
-  double distance_scale_{1.0};
   double previous_distance_{0.0};
 };
 

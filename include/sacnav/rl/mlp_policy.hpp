@@ -3,15 +3,22 @@
 // pass (no allocation per call), and the observation normalization and action scaling it was
 // trained with. Library sacnav::policy (no LibTorch), used by `sacnav eval` and the ROS node.
 //
-// Policy file format (version 1), all little-endian:
+// Policy file format (version 2; version 1 files keep loading), all little-endian:
 //   8 bytes   magic "SACNAVP1"
 //   u64       length of the JSON header, then the header (UTF-8):
-//             {"format": "sacnav-policy", "version": 1, "layers": [12, 512, 512, 512, 4],
+//             {"format": "sacnav-policy", "version": 2, "layers": [12, 512, 512, 512, 4],
 //              "activation": "relu", "action_dim": 2,
-//              "observation": {"beams": 10, "range_max": 3.5, "distance_scale": 5.657},
+//              "observation": {"preset": "paper", "beams": 10, "angle_min_deg": -90,
+//                              "angle_max_deg": 90, "range_max": 3.5, "distance_scale": 5.657,
+//                              "sectors": 10, "saturating_distance": false,
+//                              "goal_sincos": false, "previous_action": false,
+//                              "stacked_scans": 1},
 //              "action": {"low": [-2, 0], "high": [2, 0.34]}, "metadata": {...}}
+//             (version 1: observation holds only beams, range_max, distance_scale: the paper
+//             preset on the scene's own sensor)
 //   per layer l: float32 weights [layers[l]][layers[l+1]] row-major ([in][out]), float32 bias
-//   u64       FNV-1a 64 hash of every byte before it
+//   u64       FNV-1a 64 hash of every byte before it (version 2: the standard offset basis
+//             14695981039346656037; version 1 files used 1469598103934665603)
 // The network's last layer has 2 * action_dim outputs (mean, raw log std); the deterministic
 // action is low + (tanh(mean) + 1) / 2 * (high - low).
 #include <cstdint>
@@ -19,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "sacnav/env/observation.hpp"
 #include "sacnav/env/policy.hpp"
 
 namespace sacnav {
@@ -34,9 +42,15 @@ struct MlpWeights {
 struct PolicyFile {
   MlpWeights actor;
   int action_dim{2};
-  int beams{10};               ///< range readings in the observation
+  int beams{10};               ///< range readings (rays) in the raw observation
   double range_max{3.5};       ///< metres, ranges are divided by it
   double distance_scale{1.0};  ///< metres, goal distance is divided by it (clipped to 1)
+  /// The observation preset it was trained with (sectors, memory, extra inputs).
+  ObservationConfig observation;
+  bool sensor_known{false};     ///< angle_min/max recorded (version 2)
+  double angle_min_deg{-90.0};  ///< degrees, first ray (version 2)
+  double angle_max_deg{90.0};   ///< degrees, last ray (version 2)
+  int version{2};               ///< format version it was read from
   std::vector<double> action_low{-2.0, 0.0};   ///< per action (omega rad/s, v m/s)
   std::vector<double> action_high{2.0, 0.34};  ///< per action
   std::string metadata_json{"{}"};             ///< free-form JSON object (algorithm, run, ...)
@@ -58,11 +72,18 @@ class MlpPolicy : public Policy {
   /// Normalizes the raw observation, runs the network, scales to (omega, v). No allocation.
   Action act(const Observation& obs) override;
   std::string name() const override { return "sac-mlp"; }
+  /// Forgets the observation memory (stacked scans, previous command).
+  void reset() override;
+  /// The sensor it was trained with (version 2 files).
+  bool required_lidar(LidarConfig& lidar) const override;
   const PolicyFile& file() const { return file_; }
   int obs_dim() const { return file_.actor.sizes.front(); }
 
  private:
   PolicyFile file_;
+  ObservationEncoder encoder_;
+  Action previous_;
+  bool fresh_{true};
   std::vector<float> input_, buffer_a_, buffer_b_;
 };
 

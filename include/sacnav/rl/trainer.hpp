@@ -20,14 +20,35 @@
 #include "sacnav/rl/replay_buffer.hpp"
 #include "sacnav/rl/replay_settings.hpp"
 #include "sacnav/rl/sac_agent.hpp"
+#include "sacnav/worlds/generator.hpp"
 
 namespace sacnav {
+
+/// Training worlds beyond `scenario`: more files and folders and generated worlds. Each episode
+/// draws one world uniformly (from the env's generator: resume-safe) and, with env sampling, a
+/// start/goal pair in it. Generated worlds use seeds [seed_begin, seed_begin + count), which must
+/// stay below kFirstHeldOutWorldSeed: validation and test sets use seeds from there on.
+struct WorldsConfig {
+  std::string paths;            ///< comma-separated scenario files and folders (may be empty)
+  int count{0};                 ///< generated worlds (0: none)
+  std::int64_t seed_begin{0};   ///< generator seed of the first generated world
+  GeneratorConfig generator;    ///< family and parameters (sacnav/worlds/generator.hpp)
+
+  void visit(FieldVisitor& v) {
+    v.field("paths", paths);
+    v.field("count", count, "worlds");
+    v.field("seed_begin", seed_begin, "");
+    v.section("generator", generator);
+  }
+};
+/// Generator seeds from here on are held out: 500000.. validation, 900000.. test (scenarios/test).
+inline constexpr std::int64_t kFirstHeldOutWorldSeed = 100000;
 
 /// Settings of one training run. Defaults: the paper's setup where it gives one.
 struct TrainConfig {
   std::string algo{"sac"};  ///< sac (uniform replay); per-sac / ep-per-sac via ReplayFactory
   std::string env{"nav"};   ///< nav (a scenario file) or pendulum (Gymnasium Pendulum-v1)
-  std::string scenario;     ///< scenario file (env nav)
+  std::string scenario;     ///< scenario file, folder or comma-separated list (env nav)
   std::int64_t seed{1};     ///< seeds every random stream of the run
   int episodes{0};          ///< budget in episodes (0: use steps)
   std::int64_t steps{0};    ///< budget in environment steps, checked at episode ends
@@ -42,6 +63,7 @@ struct TrainConfig {
   SacConfig sac;
   EnvConfig nav;          ///< environment settings (env nav)
   ReplaySettings replay;  ///< PER, TD priority, experience pool (sacnav/rl/replay_settings.hpp)
+  WorldsConfig worlds;    ///< more training worlds (env nav)
 
   void visit(FieldVisitor& v) {
     v.choice("algo", algo, {"sac", "per-sac", "ep-per-sac"});
@@ -61,8 +83,11 @@ struct TrainConfig {
     v.section("sac", sac);
     v.section("nav", nav);
     v.section("replay", replay);
+    v.section("worlds", worlds);
   }
 };
+/// The algorithms `train` knows.
+const std::vector<std::string>& algorithm_names();
 void validate_train_config(const TrainConfig& config, const std::string& source);
 
 /// One row of episodes.csv.
@@ -155,10 +180,17 @@ class PendulumEnv : public TrainingEnv {
   int steps_{0};
 };
 
-/// NavEnv with actions scaled from [-1, 1] to [omega_min, omega_max] x [v_min, v_max].
+/// The training worlds of a config: `scenario` and worlds.paths expanded, then the generated
+/// worlds, each with the observation preset's sensor applied. Throws InputError naming the key.
+std::vector<std::shared_ptr<const Scenario>> load_training_worlds(const TrainConfig& config);
+
+/// NavEnv with actions scaled from [-1, 1] to [omega_min, omega_max] x [v_min, v_max]. With
+/// several worlds, reset() draws one uniformly from the env's generator.
 class NavTrainingEnv : public TrainingEnv {
  public:
   NavTrainingEnv(std::shared_ptr<const Scenario> scenario, const EnvConfig& config,
+                 std::uint64_t seed);
+  NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worlds, const EnvConfig& config,
                  std::uint64_t seed);
   int obs_dim() const override { return env_.observation_size(); }
   int action_dim() const override { return NavEnv::kActionSize; }
@@ -167,8 +199,10 @@ class NavTrainingEnv : public TrainingEnv {
   Step step(const float* action) override;
   Rng& rng() override { return env_.rng(); }
   NavEnv& env() { return env_; }
+  int world_count() const { return static_cast<int>(worlds_.size()); }
 
  private:
+  std::vector<std::shared_ptr<const Scenario>> worlds_;
   NavEnv env_;
 };
 
