@@ -1,4 +1,4 @@
-// sacnav scenario check|render, sacnav sense, sacnav drive.
+// sacnav scenario check|render|generate, sacnav sense, sacnav drive.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +13,7 @@
 #include "sacnav/render/map_image.hpp"
 #include "sacnav/sim/scenario.hpp"
 #include "sacnav/sim/sim.hpp"
+#include "sacnav/worlds/generator.hpp"
 
 namespace sacnav::apps {
 
@@ -61,6 +62,56 @@ void run_sense(const std::string& file, const std::string& pose_text, double tim
   std::printf("%s\n", out.dump().c_str());
 }
 
+struct GenerateArgs {
+  std::string family, config_file, out;
+  long long count = 1;
+  long long seed = 0;
+  std::vector<std::string> assignments;
+};
+
+std::string csv_number(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6f", value);
+  return text;
+}
+
+/// Writes DIR/<name>.yaml per world (seeds N, N+1, ...) and DIR/worlds.csv with their stats.
+void run_generate(const GenerateArgs& a) {
+  // The config: defaults, then --config FILE, then --family, then each --set in order.
+  GeneratorConfig config;
+  if (!a.config_file.empty()) config = config_from_yaml_file<GeneratorConfig>(a.config_file);
+  if (!a.family.empty()) set_generator_parameter(config, "family=" + a.family);
+  for (const std::string& assignment : a.assignments) set_generator_parameter(config, assignment);
+  validate_generator_config(config, a.config_file.empty() ? "generator" : a.config_file);
+  if (a.count < 1 || a.count > 1000000) {
+    throw InputError("option --count: must be in [1, 1000000], got " + std::to_string(a.count));
+  }
+  if (a.seed < 0) throw InputError("option --seed: must be >= 0, got " + std::to_string(a.seed));
+  make_folders(a.out);
+
+  std::string csv =
+      "name,family,seed,shortest_path_m,ratio,narrowest_m,density,drawn_family,obstacles,"
+      "max_steps\n";
+  ProgressBar progress("generate", a.count);
+  for (long long i = 0; i < a.count; ++i) {
+    const auto seed = static_cast<std::uint64_t>(a.seed + i);
+    WorldStats stats;
+    const Scenario world = generate_world(config, seed, stats);
+    write_file_atomic(a.out + "/" + world.name + ".yaml", scenario_to_yaml(world));
+    csv += world.name + "," + config.family + "," + std::to_string(seed) + "," +
+           csv_number(stats.shortest_path) + "," + csv_number(stats.ratio) + "," +
+           csv_number(stats.narrowest) + "," + csv_number(stats.density) + "," +
+           drawn_family(config, seed) + "," + std::to_string(stats.obstacles) + "," +
+           std::to_string(world.max_steps) + "\n";
+    progress.update(i + 1, world.name);
+  }
+  progress.finish();
+  write_file_atomic(a.out + "/worlds.csv", csv);
+  write_file_atomic(a.out + "/generator.yaml", config_to_yaml(config));
+  std::printf("wrote %lld worlds (%s, seeds %lld..%lld) to %s\n", a.count, config.family.c_str(),
+              a.seed, a.seed + a.count - 1, a.out.c_str());
+}
+
 }  // namespace
 
 void add_scenario_commands(CLI::App& app) {
@@ -85,6 +136,23 @@ void add_scenario_commands(CLI::App& app) {
                      "Simulated time in seconds (which temporary obstacles are shown)");
   render->add_option("--resolution", r->resolution, "Pixels per metre");
   render->callback([r] { run_render(r->file, r->out, r->time, r->resolution); });
+
+  auto* generate = scenario->add_subcommand(
+      "generate",
+      "Write procedurally generated, solvable worlds (DIR/<name>.yaml, DIR/worlds.csv, "
+      "DIR/generator.yaml); world i uses seed N+i");
+  auto g = std::make_shared<GenerateArgs>();
+  generate->add_option("--family", g->family,
+                       "cellular, clutter, traps, rooms or mixed (default: the config's, cellular)");
+  generate->add_option("--count", g->count, "Number of worlds")->required();
+  generate->add_option("--seed", g->seed, "Seed of the first world")->required();
+  generate->add_option("--out", g->out, "Output folder")->required();
+  generate->add_option("--config", g->config_file,
+                       "GeneratorConfig YAML (family, robot, lidar, sim and family sections)");
+  generate->add_option("--set", g->assignments,
+                       "Override one parameter, KEY=VALUE with a dotted key, e.g. "
+                       "clutter.density=0.2 (repeatable, applied after --config and --family)");
+  generate->callback([g] { run_generate(*g); });
 
   auto* sense =
       app.add_subcommand("sense", "Print the range readings at a pose as one JSON object");

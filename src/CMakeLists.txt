@@ -16,7 +16,7 @@ set_target_properties(sacnav_core PROPERTIES EXPORT_NAME core OUTPUT_NAME sacnav
 install(TARGETS sacnav_core EXPORT sacnavTargets)
 
 # Layers that add their own sources to sacnav_core (each folder's CMakeLists.txt, if present).
-foreach(layer render eval planners ros_bridge)
+foreach(layer render eval worlds planners ros_bridge)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -21,7 +21,7 @@ sacnav_add_test(env_test SOURCES env/nav_env_test.cpp)
 sacnav_add_test(distance_field_test SOURCES env/distance_field_test.cpp)
 
 # Layers with their own test lists.
-foreach(layer render eval planners rl apps ros)
+foreach(layer render eval worlds planners rl apps ros)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
