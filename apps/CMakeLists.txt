@@ -23,7 +23,7 @@ target_compile_definitions(sacnav PRIVATE SACNAV_VERSION="${PROJECT_VERSION}"
 if(TARGET sacnav_rl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/learner_commands.cpp)
   target_sources(sacnav PRIVATE learner_commands.cpp experiment_command.cpp)
   target_link_libraries(sacnav PRIVATE yaml-cpp)
-  target_link_libraries(sacnav PRIVATE sacnav::rl)
+  target_link_libraries(sacnav PRIVATE sacnav::rl sacnav::experiment)
   target_compile_definitions(sacnav PRIVATE SACNAV_HAVE_TORCH=1)
 endif()
 # `sacnav eval --policy` needs the torch-free policy loader (src/rl/torch_free.cmake).

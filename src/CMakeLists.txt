@@ -30,3 +30,8 @@ elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rl/torch_free.cmake)
   # replay storage (sacnav::replay).
   include(rl/torch_free.cmake)
 endif()
+
+# sacnav::experiment — the experiment runner (needs the learner's TrainConfig).
+if(TARGET sacnav_rl AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiment/CMakeLists.txt)
+  add_subdirectory(experiment)
+endif()
