@@ -1,15 +1,20 @@
 // sacnav eval: runs a classical planner (--planner) or a trained policy (--policy) through the
-// evaluator, prints the metrics and writes eval.json (and paths.png) to --out.
+// evaluator on one scenario or many (files, folders), prints the metrics and writes eval.json
+// (and paths.png, or paths/<world>.png with --pictures) to --out.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/cli_util.hpp"
 #include "apps/commands.hpp"
 #include "sacnav/core/config.hpp"
+#include "sacnav/env/scenario_paths.hpp"
 #include "sacnav/eval/evaluator.hpp"
 #include "sacnav/eval/shortest_path.hpp"
+#include "sacnav/eval/world_eval.hpp"
 #include "sacnav/planners/planner_factory.hpp"
 #include "sacnav/render/map_image.hpp"
 #include "sacnav/sim/scenario.hpp"
@@ -24,7 +29,7 @@ namespace {
 struct EvalArgs {
   std::string planner;
   std::string policy;
-  std::string scenario;
+  std::vector<std::string> scenarios;
   std::string planner_config;
   std::string eval_config;
   std::string env_config;
@@ -32,6 +37,7 @@ struct EvalArgs {
   EvalConfig eval;  ///< flags given on the command line override --eval-config
   int max_steps{EnvConfig{}.max_steps};
   bool no_trajectories{false};
+  bool pictures{false};
   CLI::Option* episodes_option{nullptr};
   CLI::Option* sampled_option{nullptr};
   CLI::Option* seed_option{nullptr};
@@ -91,6 +97,7 @@ void print_summary(const EvalResult& r) {
       interval(s.mean_abs_angular_jerk, 1));
   row("min clearance (m)", interval(f.min_clearance, 3), interval(s.min_clearance, 3));
   row("BARN score", interval(f.barn_score, 3), interval(s.barn_score, 3));
+  row("SPL", interval(f.spl, 3), interval(s.spl, 3));
 }
 
 /// Every evaluated path on the map: fixed episodes in red, sampled ones in blue, and the shortest
@@ -111,47 +118,100 @@ void render_paths(const Scenario& scenario, const EvalResult& r, const std::stri
   image.write_png(path);
 }
 
-void run_eval(const EvalArgs& args) {
-  // Inputs, validated at the boundary.
-  if (args.planner.empty() == args.policy.empty()) {
-    throw InputError("sacnav eval: give exactly one of --planner apf|dwa or --policy FILE");
+/// A compact table per family and over all worlds (every episode of both sets).
+void print_worlds_summary(const WorldsResult& r) {
+  std::printf("%s on %zu worlds, seed %lld, %.0f%% intervals, sensor: %s\n", r.policy.c_str(),
+              r.worlds.size(), static_cast<long long>(r.config.seed), 100.0 * r.config.confidence,
+              r.policy_sensor ? "the policy's" : "each world's own");
+  if (r.policy_sensor) {
+    std::printf("sensor: %d beams, %.1f to %.1f deg, range %.2f m (from the policy)\n",
+                r.sensor.beams, r.sensor.angle_min_deg, r.sensor.angle_max_deg,
+                r.sensor.range_max);
   }
-  auto scenario = std::make_shared<Scenario>(load_scenario(args.scenario));
+  auto short_rate = [](const ProportionSummary& p) {
+    if (p.n == 0) return std::string("-");
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f [%.2f,%.2f]", p.rate, p.ci_low, p.ci_high);
+    return std::string(text);
+  };
+  auto short_mean = [](const SampleSummary& m) {
+    if (m.n == 0) return std::string("-");
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3f [%.3f,%.3f]", m.mean, m.ci_low, m.ci_high);
+    return std::string(text);
+  };
+  std::printf("%-16s %6s %8s  %-17s %-17s %-17s %-20s %-20s\n", "family", "worlds", "episodes",
+              "success", "collision", "timeout", "SPL", "BARN score");
+  auto row = [&](const WorldGroupSummary& g) {
+    std::printf("%-16s %6d %8d  %-17s %-17s %-17s %-20s %-20s\n", g.name.c_str(), g.worlds,
+                g.all.episodes, short_rate(g.all.success).c_str(),
+                short_rate(g.all.collision).c_str(), short_rate(g.all.timeout).c_str(),
+                short_mean(g.all.spl).c_str(), short_mean(g.all.barn_score).c_str());
+  };
+  for (const WorldGroupSummary& g : r.families) row(g);
+  row(r.aggregate);
+}
+
+/// The command-line values resolved into the evaluator's configs.
+struct ResolvedConfigs {
+  EvalConfig eval;
+  EnvConfig env;
+  PlannerConfig planner;
+};
+
+ResolvedConfigs resolve_configs(const EvalArgs& args) {
+  ResolvedConfigs c;
   // Config files first, then the flags that were given explicitly.
-  EvalConfig config;
-  if (!args.eval_config.empty()) config = config_from_yaml_file<EvalConfig>(args.eval_config);
-  if (args.episodes_option->count() > 0) config.fixed_episodes = args.eval.fixed_episodes;
-  if (args.sampled_option->count() > 0) config.sampled_episodes = args.eval.sampled_episodes;
-  if (args.seed_option->count() > 0) config.seed = args.eval.seed;
-  if (args.no_trajectories) config.record_trajectories = false;
-  validate_eval_config(config, args.eval_config.empty() ? "command line" : args.eval_config);
-  EnvConfig env_config;
+  if (!args.eval_config.empty()) c.eval = config_from_yaml_file<EvalConfig>(args.eval_config);
+  if (args.episodes_option->count() > 0) c.eval.fixed_episodes = args.eval.fixed_episodes;
+  if (args.sampled_option->count() > 0) c.eval.sampled_episodes = args.eval.sampled_episodes;
+  if (args.seed_option->count() > 0) c.eval.seed = args.eval.seed;
+  if (args.no_trajectories) c.eval.record_trajectories = false;
+  validate_eval_config(c.eval, args.eval_config.empty() ? "command line" : args.eval_config);
   if (!args.env_config.empty()) {
-    env_config = config_from_yaml_file<EnvConfig>(args.env_config);
-    validate_env_config(env_config, args.env_config);
+    c.env = config_from_yaml_file<EnvConfig>(args.env_config);
+    validate_env_config(c.env, args.env_config);
   }
   if (args.max_steps_option->count() > 0) {
     if (args.max_steps < 0) {
       throw InputError("option --max-steps: must be >= 0 (0 = the scenario's), got " +
                        std::to_string(args.max_steps));
     }
-    env_config.max_steps = args.max_steps;
+    c.env.max_steps = args.max_steps;
   }
-  validate_env_config(env_config, "command line");
-
-  std::unique_ptr<Policy> policy;
-  if (!args.planner.empty()) {
-    PlannerConfig planner_config;
-    if (!args.planner_config.empty()) {
-      planner_config = config_from_yaml_file<PlannerConfig>(args.planner_config);
-      validate_planner_config(planner_config, args.planner_config);
-    }
-    policy = make_planner(args.planner, *scenario, planner_config);
-  } else {
-    policy = load_learned_policy(args.policy);
+  validate_env_config(c.env, "command line");
+  if (!args.planner_config.empty()) {
+    c.planner = config_from_yaml_file<PlannerConfig>(args.planner_config);
+    validate_planner_config(c.planner, args.planner_config);
   }
+  return c;
+}
 
-  const EvalResult result = evaluate(scenario, *policy, env_config, config);
+/// Runs the policy of the arguments on every world (the library applies a policy's own sensor).
+WorldsResult evaluate_policy(const EvalArgs& args, const ResolvedConfigs& c,
+                             const std::vector<std::shared_ptr<const Scenario>>& worlds,
+                             const WorldProgress& progress) {
+  if (args.planner.empty()) {
+    const std::unique_ptr<Policy> policy = load_learned_policy(args.policy);
+    return evaluate_worlds(worlds, *policy, c.env, c.eval, progress);
+  }
+  const PolicyFactory make = [&](const Scenario& world) {
+    return make_planner(args.planner, world, c.planner);
+  };
+  return evaluate_worlds(worlds, make, c.env, c.eval, progress);
+}
+
+/// One scenario file: the one-world table, eval.json "sacnav-eval-1" and paths.png.
+void run_one_world(const EvalArgs& args, const std::string& path) {
+  const auto scenario = std::make_shared<const Scenario>(load_scenario(path));
+  const ResolvedConfigs c = resolve_configs(args);
+  const WorldsResult worlds = evaluate_policy(args, c, {scenario}, {});
+  const EvalResult& result = worlds.worlds.front();
+  if (worlds.policy_sensor) {
+    std::printf("sensor: %d beams, %.1f to %.1f deg, range %.2f m (from the policy)\n",
+                worlds.sensor.beams, worlds.sensor.angle_min_deg, worlds.sensor.angle_max_deg,
+                worlds.sensor.range_max);
+  }
   print_summary(result);
 
   if (!args.out.empty()) {
@@ -159,12 +219,69 @@ void run_eval(const EvalArgs& args) {
     const std::string json_path = args.out + "/eval.json";
     write_file_atomic(json_path, eval_result_to_json(result));
     std::printf("wrote %s\n", json_path.c_str());
-    if (config.record_trajectories) {
+    if (c.eval.record_trajectories) {
       const std::string png_path = args.out + "/paths.png";
       render_paths(*scenario, result, png_path);
       std::printf("wrote %s\n", png_path.c_str());
     }
   }
+}
+
+/// Several scenarios or folders: every world, the per-family table, eval.json
+/// "sacnav-eval-worlds-1" and, with --pictures, paths/<world>.png.
+void run_many_worlds(const EvalArgs& args, const std::vector<std::string>& files) {
+  std::vector<std::shared_ptr<const Scenario>> worlds;
+  for (const std::string& file : files) {
+    worlds.push_back(std::make_shared<const Scenario>(load_scenario(file)));
+  }
+  ResolvedConfigs c = resolve_configs(args);
+  // Trajectories are kept only to draw them: eval.json of many worlds stays small.
+  c.eval.record_trajectories = args.pictures && !args.no_trajectories;
+  if (args.pictures && args.out.empty()) {
+    throw InputError("option --pictures: needs --out DIR (pictures go to DIR/paths/)");
+  }
+
+  ProgressBar bar("eval", static_cast<long long>(worlds.size()));
+  const WorldProgress progress = [&](int done, int total, const EvalResult& world) {
+    if (done < total) bar.update(done, world.scenario);
+  };
+  const WorldsResult result = evaluate_policy(args, c, worlds, progress);
+  bar.finish();
+  print_worlds_summary(result);
+
+  if (!args.out.empty()) {
+    make_folders(args.out);
+    const std::string json_path = args.out + "/eval.json";
+    write_file_atomic(json_path, worlds_result_to_json(result));
+    std::printf("wrote %s\n", json_path.c_str());
+    if (c.eval.record_trajectories) {
+      make_folders(args.out + "/paths");
+      for (std::size_t w = 0; w < worlds.size(); ++w) {
+        render_paths(*worlds[w], result.worlds[w],
+                     args.out + "/paths/" + result.worlds[w].scenario + ".png");
+      }
+      std::printf("wrote %zu pictures to %s/paths/\n", worlds.size(), args.out.c_str());
+    }
+  }
+}
+
+void run_eval(const EvalArgs& args) {
+  // Inputs, validated at the boundary.
+  if (args.planner.empty() == args.policy.empty()) {
+    throw InputError("sacnav eval: give exactly one of --planner apf|dwa or --policy FILE");
+  }
+  // One file keeps the one-world output; several, or any folder, evaluate many worlds.
+  if (args.scenarios.size() == 1 && !std::filesystem::is_directory(args.scenarios[0])) {
+    run_one_world(args, args.scenarios[0]);
+    return;
+  }
+  std::vector<std::string> files;
+  for (const std::string& item : args.scenarios) {
+    for (std::string& file : expand_scenario_paths(item, "option --scenario")) {
+      files.push_back(std::move(file));
+    }
+  }
+  run_many_worlds(args, files);
 }
 
 }  // namespace
@@ -178,7 +295,10 @@ void add_eval_commands(CLI::App& app) {
   auto* policy =
       eval->add_option("--policy", args->policy, "Trained policy file (policy.* of a run)");
   planner->excludes(policy);
-  eval->add_option("--scenario", args->scenario, "Scenario YAML file")->required();
+  eval->add_option("--scenario", args->scenarios,
+                   "Scenario YAML files and/or folders (every *.yaml inside, sorted); more than "
+                   "one world gives per-world rows, per-family and overall aggregates")
+      ->required();
   args->episodes_option = eval->add_option("--episodes", args->eval.fixed_episodes,
                                            "Episodes from the scene's fixed start/goal")
                               ->capture_default_str();
@@ -202,6 +322,9 @@ void add_eval_commands(CLI::App& app) {
   eval->add_option("--out", args->out, "Folder for eval.json and paths.png");
   eval->add_flag("--no-trajectories", args->no_trajectories,
                  "Leave poses/actions out of eval.json (and draw no paths)");
+  eval->add_flag("--pictures", args->pictures,
+                 "With several worlds: draw each world's paths to OUT/paths/<world>.png "
+                 "(one world always draws OUT/paths.png)");
   eval->callback([args] { run_eval(*args); });
 }
 

@@ -2,6 +2,11 @@ sacnav_add_test(apps_test SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json
 add_dependencies(apps_test sacnav)
 target_compile_definitions(apps_test PRIVATE SACNAV_EXE="$<TARGET_FILE:sacnav>")
 
+# sacnav eval over many worlds (files, folders, pictures, bad input).
+sacnav_add_test(eval_worlds_cli_test SOURCES eval_worlds_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(eval_worlds_cli_test sacnav)
+target_compile_definitions(eval_worlds_cli_test PRIVATE SACNAV_EXE="$<TARGET_FILE:sacnav>")
+
 # A consumer project builds against the installed package (find_package(sacnav)).
 add_test(NAME package.consumer_builds
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
