@@ -136,11 +136,95 @@ void read_pose(const YAML::Node& node, const std::string& source, const char* ke
 
 }  // namespace
 
+namespace {
+
+/// Scenes with fewer shapes (circles + polygon edges) are searched by brute force.
+constexpr std::size_t kGridMinItems = 24;
+
+/// Fills g.grid for an arena of half sizes (hw, hh): about one shape per cell, cells between
+/// 0.2 m and 2 m, at most 256 x 256 cells. Items are listed per cell in increasing index order.
+void build_grid(SceneGeometry& g, double hw, double hh) {
+  SceneGeometry::Grid grid;
+  const std::size_t items = g.circle_x.size() + g.edge_ax.size();
+  if (items < kGridMinItems || !(hw > 0.0) || !(hh > 0.0)) {
+    g.grid = grid;
+    return;
+  }
+  const double area = 4.0 * hw * hh;
+  double h = std::clamp(std::sqrt(area / static_cast<double>(items)), 0.2, 2.0);
+  h = std::max(h, 2.0 * std::max(hw, hh) / 256.0);
+  grid.cell_size = h;
+  grid.inverse_cell_size = 1.0 / h;
+  grid.origin_x = -hw;
+  grid.origin_y = -hh;
+  grid.cells_x = std::max(1, static_cast<int>(std::ceil(2.0 * hw / h)));
+  grid.cells_y = std::max(1, static_cast<int>(std::ceil(2.0 * hh / h)));
+  const std::size_t cells = static_cast<std::size_t>(grid.cells_x) * grid.cells_y;
+  constexpr double pad = SceneGeometry::Grid::kPadding;
+
+  // Counting sort of (cell, item) pairs into the per-cell lists.
+  struct Box {
+    double min_x, min_y, max_x, max_y;
+  };
+  auto fill = [&](const std::vector<Box>& boxes, std::vector<int>& start, std::vector<int>& list,
+                  std::vector<int>* first_i, std::vector<int>* first_j) {
+    start.assign(cells + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<int> cursor;
+      if (pass == 1) {
+        for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+        list.assign(static_cast<std::size_t>(start[cells]), 0);
+        cursor.assign(start.begin(), start.end() - 1);
+      }
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        const Box& b = boxes[k];
+        const int i0 = grid.cell_i(b.min_x - pad), i1 = grid.cell_i(b.max_x + pad);
+        const int j0 = grid.cell_j(b.min_y - pad), j1 = grid.cell_j(b.max_y + pad);
+        if (pass == 1 && first_i != nullptr) {
+          first_i->push_back(i0);
+          first_j->push_back(j0);
+        }
+        for (int j = j0; j <= j1; ++j) {
+          for (int i = i0; i <= i1; ++i) {
+            const std::size_t c = static_cast<std::size_t>(j) * grid.cells_x + i;
+            if (pass == 0) {
+              ++start[c + 1];
+            } else {
+              list[static_cast<std::size_t>(cursor[c]++)] = static_cast<int>(k);
+            }
+          }
+        }
+      }
+    }
+  };
+  std::vector<Box> boxes;
+  for (std::size_t k = 0; k < g.circle_x.size(); ++k) {
+    const double r = g.circle_r[k];
+    boxes.push_back({g.circle_x[k] - r, g.circle_y[k] - r, g.circle_x[k] + r, g.circle_y[k] + r});
+  }
+  fill(boxes, grid.circle_start, grid.circle_items, &grid.circle_first_i, &grid.circle_first_j);
+  boxes.clear();
+  for (std::size_t k = 0; k < g.edge_ax.size(); ++k) {
+    boxes.push_back({std::min(g.edge_ax[k], g.edge_bx[k]), std::min(g.edge_ay[k], g.edge_by[k]),
+                     std::max(g.edge_ax[k], g.edge_bx[k]), std::max(g.edge_ay[k], g.edge_by[k])});
+  }
+  fill(boxes, grid.edge_start, grid.edge_items, nullptr, nullptr);
+  boxes.clear();
+  for (const auto& p : g.polygons) boxes.push_back({p.min_x, p.min_y, p.max_x, p.max_y});
+  fill(boxes, grid.polygon_start, grid.polygon_items, &grid.polygon_first_i,
+       &grid.polygon_first_j);
+  g.grid = std::move(grid);
+}
+
+}  // namespace
+
 void Scenario::compile() {
   SceneGeometry g;
-  for (const Obstacle& o : obstacles) {
+  for (std::size_t index = 0; index < obstacles.size(); ++index) {
+    const Obstacle& o = obstacles[index];
     if (o.temporary()) g.has_temporary = true;
     if (o.kind == Obstacle::Kind::kCircle) {
+      g.circle_obstacle.push_back(static_cast<int>(index));
       g.circle_x.push_back(o.circle.center.x);
       g.circle_y.push_back(o.circle.center.y);
       g.circle_r.push_back(o.circle.radius);
@@ -155,6 +239,7 @@ void Scenario::compile() {
     ref.max_x = ref.max_y = -kInfinity;
     ref.appear = o.appear_at;
     ref.vanish = o.vanish_at;
+    ref.obstacle = static_cast<int>(index);
     // Edges are stored counter-clockwise (interior on the left) so that the scan can skip edges
     // that face away from the sensor.
     std::vector<Vec2> pts = o.polygon.points;
@@ -184,60 +269,135 @@ void Scenario::compile() {
     g.beam_cos.push_back(std::cos(angle));
     g.beam_sin.push_back(std::sin(angle));
   }
+  build_grid(g, half_width(), half_height());
   geometry = std::move(g);
 }
+
+namespace {
+
+/// The disc (p, radius) touches polygon `poly` (its edges or its inside), active at `time`.
+bool disc_hits_polygon(const SceneGeometry& g, const SceneGeometry::PolygonRef& poly, Vec2 p,
+                       double radius, double time) {
+  if (p.x < poly.min_x - radius || p.x > poly.max_x + radius || p.y < poly.min_y - radius ||
+      p.y > poly.max_y + radius) {
+    return false;
+  }
+  if (g.has_temporary && !(poly.appear <= time && time < poly.vanish)) return false;
+  const double r2 = radius * radius;
+  bool inside = false;
+  for (int e = poly.first_edge; e < poly.first_edge + poly.edge_count; ++e) {
+    const double ax = g.edge_ax[e], ay = g.edge_ay[e];
+    const double ex = g.edge_bx[e] - ax, ey = g.edge_by[e] - ay;
+    const double length_sq = ex * ex + ey * ey;
+    double t = ((p.x - ax) * ex + (p.y - ay) * ey) / length_sq;
+    t = std::clamp(t, 0.0, 1.0);
+    const double qx = p.x - (ax + t * ex), qy = p.y - (ay + t * ey);
+    if (qx * qx + qy * qy <= r2) return true;
+    const double by = g.edge_by[e];
+    if ((ay > p.y) != (by > p.y)) {
+      const double x_cross = ax + (p.y - ay) * ex / ey;
+      if (p.x < x_cross) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+bool disc_hits_circle(const SceneGeometry& g, std::size_t k, Vec2 p, double radius, double time) {
+  if (g.has_temporary && !(g.circle_appear[k] <= time && time < g.circle_vanish[k])) return false;
+  const double dx = p.x - g.circle_x[k];
+  const double dy = p.y - g.circle_y[k];
+  const double reach = radius + g.circle_r[k];
+  return dx * dx + dy * dy <= reach * reach;
+}
+
+/// Distance from p to obstacle `o` (0 inside), as clearance() defines it.
+double obstacle_distance(const Obstacle& o, Vec2 p) {
+  if (o.kind == Obstacle::Kind::kCircle) return norm(p - o.circle.center) - o.circle.radius;
+  if (point_in_polygon(p, o.polygon)) return 0.0;
+  return point_polygon_boundary_distance(p, o.polygon);
+}
+
+}  // namespace
 
 bool disc_in_collision(const Scenario& s, Vec2 p, double radius, double time) {
   if (std::abs(p.x) >= s.half_width() - radius || std::abs(p.y) >= s.half_height() - radius) {
     return true;
   }
   const SceneGeometry& g = s.geometry;
-  const bool check_time = g.has_temporary;
-  for (std::size_t k = 0; k < g.circle_x.size(); ++k) {
-    if (check_time && !(g.circle_appear[k] <= time && time < g.circle_vanish[k])) continue;
-    const double dx = p.x - g.circle_x[k];
-    const double dy = p.y - g.circle_y[k];
-    const double reach = radius + g.circle_r[k];
-    if (dx * dx + dy * dy <= reach * reach) return true;
-  }
-  const double r2 = radius * radius;
-  for (const auto& poly : g.polygons) {
-    if (p.x < poly.min_x - radius || p.x > poly.max_x + radius || p.y < poly.min_y - radius ||
-        p.y > poly.max_y + radius) {
-      continue;
+  const SceneGeometry::Grid& grid = g.grid;
+  if (grid.empty()) {
+    for (std::size_t k = 0; k < g.circle_x.size(); ++k) {
+      if (disc_hits_circle(g, k, p, radius, time)) return true;
     }
-    if (check_time && !(poly.appear <= time && time < poly.vanish)) continue;
-    bool inside = false;
-    for (int e = poly.first_edge; e < poly.first_edge + poly.edge_count; ++e) {
-      const double ax = g.edge_ax[e], ay = g.edge_ay[e];
-      const double ex = g.edge_bx[e] - ax, ey = g.edge_by[e] - ay;
-      const double length_sq = ex * ex + ey * ey;
-      double t = ((p.x - ax) * ex + (p.y - ay) * ey) / length_sq;
-      t = std::clamp(t, 0.0, 1.0);
-      const double qx = p.x - (ax + t * ex), qy = p.y - (ay + t * ey);
-      if (qx * qx + qy * qy <= r2) return true;
-      const double by = g.edge_by[e];
-      if ((ay > p.y) != (by > p.y)) {
-        const double x_cross = ax + (p.y - ay) * ex / ey;
-        if (p.x < x_cross) inside = !inside;
+    for (const auto& poly : g.polygons) {
+      if (disc_hits_polygon(g, poly, p, radius, time)) return true;
+    }
+    return false;
+  }
+  // Broad phase: the cells under the disc's box; each shape tested once (in the first cell of
+  // its box that the query covers).
+  const int i0 = grid.cell_i(p.x - radius), i1 = grid.cell_i(p.x + radius);
+  const int j0 = grid.cell_j(p.y - radius), j1 = grid.cell_j(p.y + radius);
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * grid.cells_x + i;
+      for (int n = grid.circle_start[c]; n < grid.circle_start[c + 1]; ++n) {
+        const int k = grid.circle_items[n];
+        if (std::max(grid.circle_first_i[k], i0) != i || std::max(grid.circle_first_j[k], j0) != j)
+          continue;
+        if (disc_hits_circle(g, static_cast<std::size_t>(k), p, radius, time)) return true;
+      }
+      for (int n = grid.polygon_start[c]; n < grid.polygon_start[c + 1]; ++n) {
+        const int k = grid.polygon_items[n];
+        if (std::max(grid.polygon_first_i[k], i0) != i ||
+            std::max(grid.polygon_first_j[k], j0) != j)
+          continue;
+        if (disc_hits_polygon(g, g.polygons[k], p, radius, time)) return true;
       }
     }
-    if (inside) return true;
   }
   return false;
 }
 
 double clearance(const Scenario& s, Vec2 p, double time) {
   double best = std::min(s.half_width() - std::abs(p.x), s.half_height() - std::abs(p.y));
-  for (const Obstacle& o : s.obstacles) {
-    if (!o.active_at(time)) continue;
-    if (o.kind == Obstacle::Kind::kCircle) {
-      best = std::min(best, norm(p - o.circle.center) - o.circle.radius);
-    } else if (point_in_polygon(p, o.polygon)) {
-      best = 0.0;
-    } else {
-      best = std::min(best, point_polygon_boundary_distance(p, o.polygon));
+  const SceneGeometry& g = s.geometry;
+  const SceneGeometry::Grid& grid = g.grid;
+  if (grid.empty() || !(best > 0.0)) {
+    for (const Obstacle& o : s.obstacles) {
+      if (!o.active_at(time)) continue;
+      best = std::min(best, obstacle_distance(o, p));
     }
+    return std::max(best, 0.0);
+  }
+  // Broad phase: rings of cells around p's cell until the ring's inner border is farther than the
+  // best distance found (shapes outside the rings lie entirely beyond it).
+  const int ci = grid.cell_i(p.x), cj = grid.cell_j(p.y);
+  const double h = grid.cell_size;
+  for (int ring = 0;; ++ring) {
+    const int i0 = ci - ring, i1 = ci + ring, j0 = cj - ring, j1 = cj + ring;
+    for (int j = std::max(j0, 0); j <= std::min(j1, grid.cells_y - 1); ++j) {
+      const bool edge_row = j == j0 || j == j1;
+      for (int i = std::max(i0, 0); i <= std::min(i1, grid.cells_x - 1); ++i) {
+        if (!edge_row && i != i0 && i != i1) continue;  // inner cells were done by earlier rings
+        const std::size_t c = static_cast<std::size_t>(j) * grid.cells_x + i;
+        for (int n = grid.circle_start[c]; n < grid.circle_start[c + 1]; ++n) {
+          const Obstacle& o = s.obstacles[g.circle_obstacle[grid.circle_items[n]]];
+          if (o.active_at(time)) best = std::min(best, obstacle_distance(o, p));
+        }
+        for (int n = grid.polygon_start[c]; n < grid.polygon_start[c + 1]; ++n) {
+          const Obstacle& o = s.obstacles[g.polygons[grid.polygon_items[n]].obstacle];
+          if (o.active_at(time)) best = std::min(best, obstacle_distance(o, p));
+        }
+      }
+    }
+    // Distance from p to the ring's outer border on the sides that still have cells beyond.
+    double beyond = std::numeric_limits<double>::infinity();
+    if (i0 > 0) beyond = std::min(beyond, p.x - (grid.origin_x + i0 * h));
+    if (i1 < grid.cells_x - 1) beyond = std::min(beyond, grid.origin_x + (i1 + 1) * h - p.x);
+    if (j0 > 0) beyond = std::min(beyond, p.y - (grid.origin_y + j0 * h));
+    if (j1 < grid.cells_y - 1) beyond = std::min(beyond, grid.origin_y + (j1 + 1) * h - p.y);
+    if (beyond > best + 1e-9) break;  // also when no cells are left (beyond = infinity)
   }
   return std::max(best, 0.0);
 }

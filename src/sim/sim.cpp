@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sacnav {
 
@@ -42,19 +43,138 @@ Action clamp_action(const RobotConfig& robot, Action action, double v_prev, doub
   return {omega, v};
 }
 
+namespace {
+
+/// Walks the grid cells a ray from (ox, oy) along the unit (dx, dy) crosses, nearest first
+/// (Amanatides & Woo), calling visit(cell) for each until the current best reading `best()` lies
+/// before the next cell's entry. A shape whose hit is nearer than the best lies in a visited cell
+/// (cell boxes are padded), so the best over the visited shapes is the best over all of them.
+template <class Visit, class Best>
+void walk_cells(const SceneGeometry::Grid& grid, double ox, double oy, double dx, double dy,
+                Visit&& visit, Best&& best) {
+  int i = grid.cell_i(ox), j = grid.cell_j(oy);
+  const double h = grid.cell_size;
+  const double inf = std::numeric_limits<double>::infinity();
+  const int step_i = dx > 0.0 ? 1 : -1;
+  const int step_j = dy > 0.0 ? 1 : -1;
+  double next_x = inf, next_y = inf;  // ray distance to the next vertical / horizontal border
+  if (dx != 0.0) next_x = (grid.origin_x + (i + (dx > 0.0 ? 1 : 0)) * h - ox) / dx;
+  if (dy != 0.0) next_y = (grid.origin_y + (j + (dy > 0.0 ? 1 : 0)) * h - oy) / dy;
+  const double delta_x = dx != 0.0 ? h / std::abs(dx) : inf;
+  const double delta_y = dy != 0.0 ? h / std::abs(dy) : inf;
+  while (true) {
+    visit(static_cast<std::size_t>(j) * grid.cells_x + i);
+    const double exit = std::min(next_x, next_y);
+    // Stop when the next cell starts beyond the best reading (a margin far above rounding).
+    if (exit > best() + 1e-9) return;
+    if (next_x < next_y) {
+      i += step_i;
+      next_x += delta_x;
+      if (i < 0 || i >= grid.cells_x) return;
+    } else {
+      j += step_j;
+      next_y += delta_y;
+      if (j < 0 || j >= grid.cells_y) return;
+    }
+  }
+}
+
+}  // namespace
+
 double cast_ray(const Scenario& scenario, Vec2 origin, Vec2 dir, double time, double max_range) {
   double best =
       std::min(max_range, ray_arena(origin, dir, scenario.half_width(), scenario.half_height()));
-  for (const Obstacle& o : scenario.obstacles) {
-    if (!o.active_at(time)) continue;
-    const double t = o.kind == Obstacle::Kind::kCircle ? ray_circle(origin, dir, o.circle)
-                                                       : ray_polygon(origin, dir, o.polygon);
-    best = std::min(best, t);
+  const SceneGeometry& g = scenario.geometry;
+  if (g.grid.empty()) {
+    for (const Obstacle& o : scenario.obstacles) {
+      if (!o.active_at(time)) continue;
+      const double t = o.kind == Obstacle::Kind::kCircle ? ray_circle(origin, dir, o.circle)
+                                                         : ray_polygon(origin, dir, o.polygon);
+      best = std::min(best, t);
+    }
+    return best;
   }
+  if (!(best > 0.0)) return best;  // outside the arena (or max_range <= 0): nothing is nearer
+  const SceneGeometry::Grid& grid = g.grid;
+  auto visit = [&](std::size_t c) {
+    for (int n = grid.circle_start[c]; n < grid.circle_start[c + 1]; ++n) {
+      const Obstacle& o = scenario.obstacles[g.circle_obstacle[grid.circle_items[n]]];
+      if (o.active_at(time)) best = std::min(best, ray_circle(origin, dir, o.circle));
+    }
+    for (int n = grid.polygon_start[c]; n < grid.polygon_start[c + 1]; ++n) {
+      const Obstacle& o = scenario.obstacles[g.polygons[grid.polygon_items[n]].obstacle];
+      if (o.active_at(time)) best = std::min(best, ray_polygon(origin, dir, o.polygon));
+    }
+  };
+  walk_cells(grid, origin.x, origin.y, dir.x, dir.y, visit, [&] { return best; });
   return best;
 }
 
 namespace {
+
+// The scan's per-shape terms. Each reading is the minimum over the shapes of a value that depends
+// only on the sensor, the beam and the shape, so the brute-force search and the grid (which visits
+// a subset, in another order, some shapes twice) give bit-for-bit the same readings.
+
+/// Circle k against beam (dx, dy) from (ox, oy), sensor outside the circle: lowers `reading`.
+/// The beam-independent terms are recomputed per beam (cheap; keeps the value a pure function).
+inline void beam_circle(const SceneGeometry& g, std::size_t k, double ox, double oy, double dx,
+                        double dy, double range_max, double& reading) {
+  const double mx = ox - g.circle_x[k];
+  const double my = oy - g.circle_y[k];
+  const double b = mx * dx + my * dy;
+  if (b >= 0.0) return;  // pointing away
+  const double c = mx * mx + my * my - g.circle_r[k] * g.circle_r[k];
+  const double disc = b * b - c;
+  if (disc < 0.0) return;
+  const double rim = std::sqrt(mx * mx + my * my) - g.circle_r[k];
+  if (rim >= range_max) return;  // beyond the sensor's reach
+  reading = std::min(reading, -b - std::sqrt(disc));
+}
+
+/// Edge k (counter-clockwise) against a beam: lowers `reading`. A ray from outside first enters
+/// a polygon through an edge that faces the sensor, so edges facing away (cross(w, e) >= 0) are
+/// skipped. t = cross(w, e) / cross(d, e), u = cross(w, d) / cross(d, e) in [0, 1].
+inline void beam_edge(const SceneGeometry& g, std::size_t k, double ox, double oy, double dx,
+                      double dy, double& reading) {
+  const double ex = g.edge_bx[k] - g.edge_ax[k];
+  const double ey = g.edge_by[k] - g.edge_ay[k];
+  const double wx = g.edge_ax[k] - ox;
+  const double wy = g.edge_ay[k] - oy;
+  const double t_numerator = -(wx * ey - wy * ex);
+  if (t_numerator <= 0.0) return;
+  // Front-facing: a hit needs cross(d, e) < 0; signs flipped so the tests read positive.
+  const double denominator = dy * ex - dx * ey;
+  const double u_numerator = wy * dx - wx * dy;
+  if (denominator > 0.0 && u_numerator >= 0.0 && u_numerator <= denominator) {
+    reading = std::min(reading, t_numerator / denominator);
+  }
+}
+
+bool active(bool check_time, double appear, double vanish, double time) {
+  return !check_time || (appear <= time && time < vanish);
+}
+
+/// True if the sensor at (ox, oy) is inside polygon p (crossing number).
+bool inside_polygon(const SceneGeometry& g, const SceneGeometry::PolygonRef& p, double ox,
+                    double oy) {
+  if (ox < p.min_x || ox > p.max_x || oy < p.min_y || oy > p.max_y) return false;
+  bool inside = false;
+  for (int e = p.first_edge; e < p.first_edge + p.edge_count; ++e) {
+    const double ay = g.edge_ay[e], by = g.edge_by[e];
+    if ((ay > oy) != (by > oy)) {
+      const double x_cross = g.edge_ax[e] + (oy - ay) * (g.edge_bx[e] - g.edge_ax[e]) / (by - ay);
+      if (ox < x_cross) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+bool inside_circle(const SceneGeometry& g, std::size_t k, double ox, double oy) {
+  const double mx = ox - g.circle_x[k];
+  const double my = oy - g.circle_y[k];
+  return mx * mx + my * my - g.circle_r[k] * g.circle_r[k] <= 0.0;
+}
 
 /// Readings for `n` beams with world-frame unit directions (dx[i], dy[i]) from (ox, oy).
 void scan_block(const Scenario& scenario, double ox, double oy, double time, const double* dx,
@@ -63,83 +183,86 @@ void scan_block(const Scenario& scenario, double ox, double oy, double time, con
   const double range_max = scenario.lidar.range_max;
   const bool check_time = g.has_temporary;
 
-  // Walls: distance to the arena border along each beam (the sensor is inside the arena).
+  // Walls: distance to the arena border along each beam; 0 everywhere if outside the arena.
   const double hw = scenario.half_width();
   const double hh = scenario.half_height();
-  const bool outside = std::abs(ox) > hw || std::abs(oy) > hh;
+  if (std::abs(ox) > hw || std::abs(oy) > hh) {
+    for (int i = 0; i < n; ++i) out[i] = 0.0;
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     double t = range_max;
-    if (outside) {
-      t = 0.0;
-    } else {
-      if (dx[i] > 0.0) t = std::min(t, (hw - ox) / dx[i]);
-      if (dx[i] < 0.0) t = std::min(t, (-hw - ox) / dx[i]);
-      if (dy[i] > 0.0) t = std::min(t, (hh - oy) / dy[i]);
-      if (dy[i] < 0.0) t = std::min(t, (-hh - oy) / dy[i]);
-    }
+    if (dx[i] > 0.0) t = std::min(t, (hw - ox) / dx[i]);
+    if (dx[i] < 0.0) t = std::min(t, (-hw - ox) / dx[i]);
+    if (dy[i] > 0.0) t = std::min(t, (hh - oy) / dy[i]);
+    if (dy[i] < 0.0) t = std::min(t, (-hh - oy) / dy[i]);
     out[i] = t;
   }
 
-  // Circles: the beam-independent terms once per circle, then one dot product per beam.
-  const std::size_t circles = g.circle_x.size();
-  for (std::size_t k = 0; k < circles; ++k) {
-    if (check_time && !(g.circle_appear[k] <= time && time < g.circle_vanish[k])) continue;
-    const double mx = ox - g.circle_x[k];
-    const double my = oy - g.circle_y[k];
-    const double c = mx * mx + my * my - g.circle_r[k] * g.circle_r[k];
-    if (c <= 0.0) {
-      for (int i = 0; i < n; ++i) out[i] = 0.0;  // sensor inside the circle
-      continue;
-    }
-    const double rim = std::sqrt(mx * mx + my * my) - g.circle_r[k];
-    if (rim >= range_max) continue;  // beyond the sensor's reach
-    for (int i = 0; i < n; ++i) {
-      const double b = mx * dx[i] + my * dy[i];
-      const double disc = b * b - c;
-      if (b < 0.0 && disc >= 0.0 && -b - g.circle_r[k] < out[i]) {
-        out[i] = std::min(out[i], -b - std::sqrt(disc));
+  const SceneGeometry::Grid& grid = g.grid;
+  if (grid.empty()) {
+    // Brute force. Sensor inside a circle or a polygon: every reading is 0.
+    for (std::size_t k = 0; k < g.circle_x.size(); ++k) {
+      if (active(check_time, g.circle_appear[k], g.circle_vanish[k], time) &&
+          inside_circle(g, k, ox, oy)) {
+        for (int i = 0; i < n; ++i) out[i] = 0.0;
+        return;
       }
     }
+    for (const auto& p : g.polygons) {
+      if (active(check_time, p.appear, p.vanish, time) && inside_polygon(g, p, ox, oy)) {
+        for (int i = 0; i < n; ++i) out[i] = 0.0;
+        return;
+      }
+    }
+    for (std::size_t k = 0; k < g.circle_x.size(); ++k) {
+      if (!active(check_time, g.circle_appear[k], g.circle_vanish[k], time)) continue;
+      for (int i = 0; i < n; ++i) beam_circle(g, k, ox, oy, dx[i], dy[i], range_max, out[i]);
+    }
+    for (std::size_t k = 0; k < g.edge_ax.size(); ++k) {
+      if (!active(check_time, g.edge_appear[k], g.edge_vanish[k], time)) continue;
+      for (int i = 0; i < n; ++i) beam_edge(g, k, ox, oy, dx[i], dy[i], out[i]);
+    }
+    return;
   }
 
-  // Polygon edges (counter-clockwise). A ray from outside first enters a polygon through an edge
-  // that faces the sensor, so edges facing away (cross(w, e) >= 0) are skipped. For the others,
-  // t = cross(w, e) / cross(d, e) and u = cross(w, d) / cross(d, e), tested without division.
-  const std::size_t edges = g.edge_ax.size();
-  for (std::size_t k = 0; k < edges; ++k) {
-    if (check_time && !(g.edge_appear[k] <= time && time < g.edge_vanish[k])) continue;
-    const double ex = g.edge_bx[k] - g.edge_ax[k];
-    const double ey = g.edge_by[k] - g.edge_ay[k];
-    const double wx = g.edge_ax[k] - ox;
-    const double wy = g.edge_ay[k] - oy;
-    const double t_numerator = -(wx * ey - wy * ex);
-    if (t_numerator <= 0.0) continue;
-    for (int i = 0; i < n; ++i) {
-      // Front-facing: a hit needs cross(d, e) < 0; signs flipped so the tests read positive.
-      const double denominator = dy[i] * ex - dx[i] * ey;
-      const double u_numerator = wy * dx[i] - wx * dy[i];
-      if (denominator > 0.0 && u_numerator >= 0.0 && u_numerator <= denominator &&
-          t_numerator < out[i] * denominator) {
-        out[i] = t_numerator / denominator;
-      }
-    }
-  }
-
-  // Sensor inside a polygon: every reading is 0.
-  for (const auto& p : g.polygons) {
-    if (ox < p.min_x || ox > p.max_x || oy < p.min_y || oy > p.max_y) continue;
-    if (check_time && !(p.appear <= time && time < p.vanish)) continue;
-    bool inside = false;
-    for (int e = p.first_edge; e < p.first_edge + p.edge_count; ++e) {
-      const double ay = g.edge_ay[e], by = g.edge_by[e];
-      if ((ay > oy) != (by > oy)) {
-        const double x_cross = g.edge_ax[e] + (oy - ay) * (g.edge_bx[e] - g.edge_ax[e]) / (by - ay);
-        if (ox < x_cross) inside = !inside;
-      }
-    }
-    if (inside) {
+  // Broad phase. Inside tests over the shapes listed in the sensor's cell (a shape containing
+  // the sensor has the sensor in its box), then one grid walk per beam.
+  const std::size_t home =
+      static_cast<std::size_t>(grid.cell_j(oy)) * grid.cells_x + grid.cell_i(ox);
+  for (int m = grid.circle_start[home]; m < grid.circle_start[home + 1]; ++m) {
+    const auto k = static_cast<std::size_t>(grid.circle_items[m]);
+    if (active(check_time, g.circle_appear[k], g.circle_vanish[k], time) &&
+        inside_circle(g, k, ox, oy)) {
       for (int i = 0; i < n; ++i) out[i] = 0.0;
+      return;
     }
+  }
+  for (int m = grid.polygon_start[home]; m < grid.polygon_start[home + 1]; ++m) {
+    const auto& p = g.polygons[static_cast<std::size_t>(grid.polygon_items[m])];
+    if (active(check_time, p.appear, p.vanish, time) && inside_polygon(g, p, ox, oy)) {
+      for (int i = 0; i < n; ++i) out[i] = 0.0;
+      return;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    double& reading = out[i];
+    const double bx = dx[i], by = dy[i];
+    auto visit = [&](std::size_t c) {
+      for (int m = grid.circle_start[c]; m < grid.circle_start[c + 1]; ++m) {
+        const auto k = static_cast<std::size_t>(grid.circle_items[m]);
+        if (active(check_time, g.circle_appear[k], g.circle_vanish[k], time)) {
+          beam_circle(g, k, ox, oy, bx, by, range_max, reading);
+        }
+      }
+      for (int m = grid.edge_start[c]; m < grid.edge_start[c + 1]; ++m) {
+        const auto k = static_cast<std::size_t>(grid.edge_items[m]);
+        if (active(check_time, g.edge_appear[k], g.edge_vanish[k], time)) {
+          beam_edge(g, k, ox, oy, bx, by, reading);
+        }
+      }
+    };
+    walk_cells(grid, ox, oy, bx, by, visit, [&] { return reading; });
   }
 }
 

@@ -1,4 +1,4 @@
-sacnav_add_test(worlds_test SOURCES generator_test.cpp)
+sacnav_add_test(worlds_test SOURCES generator_test.cpp broad_phase_test.cpp)
 
 # sacnav scenario generate, run as a user would.
 sacnav_add_test(worlds_cli_test SOURCES generate_cli_test.cpp)

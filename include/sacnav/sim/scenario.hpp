@@ -89,8 +89,39 @@ struct SceneGeometry {
     int edge_count{0};
     double min_x{0}, min_y{0}, max_x{0}, max_y{0};
     double appear{0}, vanish{0};
+    int obstacle{-1};  ///< index into Scenario::obstacles
   };
   std::vector<PolygonRef> polygons;
+  std::vector<int> circle_obstacle;  ///< circle k is Scenario::obstacles[circle_obstacle[k]]
+  /// Uniform-grid broad phase over the arena (empty for small scenes, which are searched by brute
+  /// force). Cell (i, j) covers x in [origin_x + i h, origin_x + (i + 1) h), likewise y; every
+  /// shape is listed in each cell its bounding box (padded by kPadding) overlaps, so a query only
+  /// visits nearby shapes and gets bit-for-bit the results of the brute-force search.
+  struct Grid {
+    static constexpr double kPadding = 1e-6;  ///< metres
+    int cells_x{0}, cells_y{0};               ///< 0: no grid
+    double origin_x{0}, origin_y{0};          ///< metres, corner of cell (0, 0)
+    double cell_size{1}, inverse_cell_size{1};  ///< metres, 1/metres
+    // Per cell c (= j * cells_x + i) the items [start[c], start[c + 1]) of each list.
+    std::vector<int> circle_start, circle_items;
+    std::vector<int> edge_start, edge_items;
+    std::vector<int> polygon_start, polygon_items;
+    // First cell (i, j) of each circle's and polygon's box: a query visits an item only in the
+    // first cell of its box that the query covers (no duplicates, no mutable marks).
+    std::vector<int> circle_first_i, circle_first_j, polygon_first_i, polygon_first_j;
+
+    bool empty() const { return cells_x == 0; }
+    int cell_i(double x) const { return clamp_index((x - origin_x) * inverse_cell_size, cells_x); }
+    int cell_j(double y) const { return clamp_index((y - origin_y) * inverse_cell_size, cells_y); }
+
+   private:
+    static int clamp_index(double scaled, int count) {
+      if (!(scaled >= 0.0)) return 0;  // also NaN
+      if (scaled >= count) return count - 1;
+      return static_cast<int>(scaled);
+    }
+  };
+  Grid grid;
   // Beam directions in the robot frame.
   std::vector<double> beam_cos, beam_sin, beam_angle;
   bool has_temporary{false};

@@ -1,0 +1,222 @@
+name: cellular-900022
+arena: {width: 11.5, height: 4.5}
+start: {x: -5.125, y: 0.133736, yaw: 0.137412}
+goal: {x: 5.125, y: 1.551143}
+max_steps: 916
+obstacles:
+  - {circle: {x: -1.575, y: -2.175, radius: 0.075}}
+  - {circle: {x: -0.975, y: -2.175, radius: 0.075}}
+  - {circle: {x: 3.525, y: -2.175, radius: 0.075}}
+  - {circle: {x: 3.675, y: -2.175, radius: 0.075}}
+  - {circle: {x: -1.575, y: -2.025, radius: 0.075}}
+  - {circle: {x: -1.425, y: -2.025, radius: 0.075}}
+  - {circle: {x: -1.125, y: -2.025, radius: 0.075}}
+  - {circle: {x: -0.975, y: -2.025, radius: 0.075}}
+  - {circle: {x: -0.825, y: -2.025, radius: 0.075}}
+  - {circle: {x: 3.525, y: -2.025, radius: 0.075}}
+  - {circle: {x: 3.675, y: -2.025, radius: 0.075}}
+  - {circle: {x: 3.825, y: -2.025, radius: 0.075}}
+  - {circle: {x: -3.675, y: -1.875, radius: 0.075}}
+  - {circle: {x: -3.525, y: -1.875, radius: 0.075}}
+  - {circle: {x: -3.375, y: -1.875, radius: 0.075}}
+  - {circle: {x: -3.225, y: -1.875, radius: 0.075}}
+  - {circle: {x: -1.575, y: -1.875, radius: 0.075}}
+  - {circle: {x: -0.975, y: -1.875, radius: 0.075}}
+  - {circle: {x: 2.925, y: -1.875, radius: 0.075}}
+  - {circle: {x: 3.075, y: -1.875, radius: 0.075}}
+  - {circle: {x: 3.225, y: -1.875, radius: 0.075}}
+  - {circle: {x: 3.675, y: -1.875, radius: 0.075}}
+  - {circle: {x: 3.825, y: -1.875, radius: 0.075}}
+  - {circle: {x: 3.975, y: -1.875, radius: 0.075}}
+  - {circle: {x: -3.825, y: -1.725, radius: 0.075}}
+  - {circle: {x: -3.675, y: -1.725, radius: 0.075}}
+  - {circle: {x: -3.225, y: -1.725, radius: 0.075}}
+  - {circle: {x: -3.075, y: -1.725, radius: 0.075}}
+  - {circle: {x: 2.925, y: -1.725, radius: 0.075}}
+  - {circle: {x: 3.225, y: -1.725, radius: 0.075}}
+  - {circle: {x: 3.825, y: -1.725, radius: 0.075}}
+  - {circle: {x: -3.825, y: -1.575, radius: 0.075}}
+  - {circle: {x: -3.075, y: -1.575, radius: 0.075}}
+  - {circle: {x: -2.925, y: -1.575, radius: 0.075}}
+  - {circle: {x: 2.925, y: -1.575, radius: 0.075}}
+  - {circle: {x: 3.075, y: -1.575, radius: 0.075}}
+  - {circle: {x: 3.225, y: -1.575, radius: 0.075}}
+  - {circle: {x: 4.275, y: -1.575, radius: 0.075}}
+  - {circle: {x: 4.425, y: -1.575, radius: 0.075}}
+  - {circle: {x: -3.825, y: -1.425, radius: 0.075}}
+  - {circle: {x: -3.675, y: -1.425, radius: 0.075}}
+  - {circle: {x: -3.225, y: -1.425, radius: 0.075}}
+  - {circle: {x: -3.075, y: -1.425, radius: 0.075}}
+  - {circle: {x: -2.925, y: -1.425, radius: 0.075}}
+  - {circle: {x: -0.375, y: -1.425, radius: 0.075}}
+  - {circle: {x: -0.225, y: -1.425, radius: 0.075}}
+  - {circle: {x: 1.125, y: -1.425, radius: 0.075}}
+  - {circle: {x: 2.775, y: -1.425, radius: 0.075}}
+  - {circle: {x: 2.925, y: -1.425, radius: 0.075}}
+  - {circle: {x: 3.075, y: -1.425, radius: 0.075}}
+  - {circle: {x: 4.425, y: -1.425, radius: 0.075}}
+  - {circle: {x: -3.675, y: -1.275, radius: 0.075}}
+  - {circle: {x: -3.525, y: -1.275, radius: 0.075}}
+  - {circle: {x: -3.375, y: -1.275, radius: 0.075}}
+  - {circle: {x: -3.225, y: -1.275, radius: 0.075}}
+  - {circle: {x: -0.375, y: -1.275, radius: 0.075}}
+  - {circle: {x: -0.225, y: -1.275, radius: 0.075}}
+  - {circle: {x: 0.975, y: -1.275, radius: 0.075}}
+  - {circle: {x: 1.125, y: -1.275, radius: 0.075}}
+  - {circle: {x: 1.275, y: -1.275, radius: 0.075}}
+  - {circle: {x: 2.775, y: -1.275, radius: 0.075}}
+  - {circle: {x: 2.925, y: -1.275, radius: 0.075}}
+  - {circle: {x: 3.075, y: -1.275, radius: 0.075}}
+  - {circle: {x: 0.375, y: -1.125, radius: 0.075}}
+  - {circle: {x: 0.525, y: -1.125, radius: 0.075}}
+  - {circle: {x: 0.975, y: -1.125, radius: 0.075}}
+  - {circle: {x: 1.275, y: -1.125, radius: 0.075}}
+  - {circle: {x: 1.425, y: -1.125, radius: 0.075}}
+  - {circle: {x: 2.925, y: -1.125, radius: 0.075}}
+  - {circle: {x: 3.075, y: -1.125, radius: 0.075}}
+  - {circle: {x: -4.275, y: -0.975, radius: 0.075}}
+  - {circle: {x: -4.125, y: -0.975, radius: 0.075}}
+  - {circle: {x: 0.375, y: -0.975, radius: 0.075}}
+  - {circle: {x: 0.525, y: -0.975, radius: 0.075}}
+  - {circle: {x: 0.975, y: -0.975, radius: 0.075}}
+  - {circle: {x: 1.125, y: -0.975, radius: 0.075}}
+  - {circle: {x: 1.425, y: -0.975, radius: 0.075}}
+  - {circle: {x: -4.275, y: -0.825, radius: 0.075}}
+  - {circle: {x: -4.125, y: -0.825, radius: 0.075}}
+  - {circle: {x: -3.975, y: -0.825, radius: 0.075}}
+  - {circle: {x: 1.125, y: -0.825, radius: 0.075}}
+  - {circle: {x: 1.275, y: -0.825, radius: 0.075}}
+  - {circle: {x: 1.425, y: -0.825, radius: 0.075}}
+  - {circle: {x: -4.275, y: -0.675, radius: 0.075}}
+  - {circle: {x: -3.975, y: -0.675, radius: 0.075}}
+  - {circle: {x: 2.175, y: -0.675, radius: 0.075}}
+  - {circle: {x: 2.325, y: -0.675, radius: 0.075}}
+  - {circle: {x: 2.475, y: -0.675, radius: 0.075}}
+  - {circle: {x: 2.625, y: -0.675, radius: 0.075}}
+  - {circle: {x: 2.775, y: -0.675, radius: 0.075}}
+  - {circle: {x: -4.275, y: -0.525, radius: 0.075}}
+  - {circle: {x: -4.125, y: -0.525, radius: 0.075}}
+  - {circle: {x: -3.975, y: -0.525, radius: 0.075}}
+  - {circle: {x: -0.225, y: -0.525, radius: 0.075}}
+  - {circle: {x: 2.025, y: -0.525, radius: 0.075}}
+  - {circle: {x: 2.175, y: -0.525, radius: 0.075}}
+  - {circle: {x: 2.625, y: -0.525, radius: 0.075}}
+  - {circle: {x: 2.775, y: -0.525, radius: 0.075}}
+  - {circle: {x: -4.125, y: -0.375, radius: 0.075}}
+  - {circle: {x: -0.375, y: -0.375, radius: 0.075}}
+  - {circle: {x: -0.225, y: -0.375, radius: 0.075}}
+  - {circle: {x: -0.075, y: -0.375, radius: 0.075}}
+  - {circle: {x: 2.025, y: -0.375, radius: 0.075}}
+  - {circle: {x: 2.175, y: -0.375, radius: 0.075}}
+  - {circle: {x: 2.475, y: -0.375, radius: 0.075}}
+  - {circle: {x: 2.625, y: -0.375, radius: 0.075}}
+  - {circle: {x: 4.125, y: -0.375, radius: 0.075}}
+  - {circle: {x: 4.275, y: -0.375, radius: 0.075}}
+  - {circle: {x: -0.375, y: -0.225, radius: 0.075}}
+  - {circle: {x: -0.225, y: -0.225, radius: 0.075}}
+  - {circle: {x: 0.975, y: -0.225, radius: 0.075}}
+  - {circle: {x: 1.125, y: -0.225, radius: 0.075}}
+  - {circle: {x: 1.275, y: -0.225, radius: 0.075}}
+  - {circle: {x: 2.175, y: -0.225, radius: 0.075}}
+  - {circle: {x: 2.325, y: -0.225, radius: 0.075}}
+  - {circle: {x: 2.475, y: -0.225, radius: 0.075}}
+  - {circle: {x: 4.125, y: -0.225, radius: 0.075}}
+  - {circle: {x: 4.275, y: -0.225, radius: 0.075}}
+  - {circle: {x: 0.825, y: -0.075, radius: 0.075}}
+  - {circle: {x: 0.975, y: -0.075, radius: 0.075}}
+  - {circle: {x: 1.125, y: -0.075, radius: 0.075}}
+  - {circle: {x: 1.275, y: -0.075, radius: 0.075}}
+  - {circle: {x: 0.675, y: 0.075, radius: 0.075}}
+  - {circle: {x: 0.825, y: 0.075, radius: 0.075}}
+  - {circle: {x: 0.975, y: 0.075, radius: 0.075}}
+  - {circle: {x: 1.125, y: 0.075, radius: 0.075}}
+  - {circle: {x: 2.025, y: 0.075, radius: 0.075}}
+  - {circle: {x: -2.625, y: 0.225, radius: 0.075}}
+  - {circle: {x: -2.475, y: 0.225, radius: 0.075}}
+  - {circle: {x: 2.025, y: 0.225, radius: 0.075}}
+  - {circle: {x: 2.175, y: 0.225, radius: 0.075}}
+  - {circle: {x: -2.625, y: 0.375, radius: 0.075}}
+  - {circle: {x: -2.475, y: 0.375, radius: 0.075}}
+  - {circle: {x: 4.125, y: 0.375, radius: 0.075}}
+  - {circle: {x: 4.275, y: 0.375, radius: 0.075}}
+  - {circle: {x: -3.225, y: 0.525, radius: 0.075}}
+  - {circle: {x: 4.125, y: 0.525, radius: 0.075}}
+  - {circle: {x: 4.275, y: 0.525, radius: 0.075}}
+  - {circle: {x: 4.425, y: 0.525, radius: 0.075}}
+  - {circle: {x: -3.375, y: 0.675, radius: 0.075}}
+  - {circle: {x: -3.225, y: 0.675, radius: 0.075}}
+  - {circle: {x: -3.075, y: 0.675, radius: 0.075}}
+  - {circle: {x: 4.275, y: 0.675, radius: 0.075}}
+  - {circle: {x: 4.425, y: 0.675, radius: 0.075}}
+  - {circle: {x: -3.225, y: 0.825, radius: 0.075}}
+  - {circle: {x: -3.075, y: 0.825, radius: 0.075}}
+  - {circle: {x: -0.975, y: 0.825, radius: 0.075}}
+  - {circle: {x: -0.975, y: 0.975, radius: 0.075}}
+  - {circle: {x: -0.825, y: 0.975, radius: 0.075}}
+  - {circle: {x: 3.075, y: 0.975, radius: 0.075}}
+  - {circle: {x: 3.225, y: 0.975, radius: 0.075}}
+  - {circle: {x: -3.525, y: 1.125, radius: 0.075}}
+  - {circle: {x: -3.375, y: 1.125, radius: 0.075}}
+  - {circle: {x: -0.975, y: 1.125, radius: 0.075}}
+  - {circle: {x: -0.825, y: 1.125, radius: 0.075}}
+  - {circle: {x: -0.675, y: 1.125, radius: 0.075}}
+  - {circle: {x: 3.075, y: 1.125, radius: 0.075}}
+  - {circle: {x: 3.225, y: 1.125, radius: 0.075}}
+  - {circle: {x: -4.425, y: 1.275, radius: 0.075}}
+  - {circle: {x: -4.275, y: 1.275, radius: 0.075}}
+  - {circle: {x: -4.125, y: 1.275, radius: 0.075}}
+  - {circle: {x: -3.375, y: 1.275, radius: 0.075}}
+  - {circle: {x: -0.975, y: 1.275, radius: 0.075}}
+  - {circle: {x: -0.675, y: 1.275, radius: 0.075}}
+  - {circle: {x: -0.525, y: 1.275, radius: 0.075}}
+  - {circle: {x: -4.425, y: 1.425, radius: 0.075}}
+  - {circle: {x: -4.125, y: 1.425, radius: 0.075}}
+  - {circle: {x: -3.975, y: 1.425, radius: 0.075}}
+  - {circle: {x: -0.975, y: 1.425, radius: 0.075}}
+  - {circle: {x: -0.825, y: 1.425, radius: 0.075}}
+  - {circle: {x: -0.525, y: 1.425, radius: 0.075}}
+  - {circle: {x: 1.125, y: 1.425, radius: 0.075}}
+  - {circle: {x: 2.475, y: 1.425, radius: 0.075}}
+  - {circle: {x: 2.625, y: 1.425, radius: 0.075}}
+  - {circle: {x: -4.425, y: 1.575, radius: 0.075}}
+  - {circle: {x: -4.275, y: 1.575, radius: 0.075}}
+  - {circle: {x: -4.125, y: 1.575, radius: 0.075}}
+  - {circle: {x: -3.975, y: 1.575, radius: 0.075}}
+  - {circle: {x: -0.825, y: 1.575, radius: 0.075}}
+  - {circle: {x: -0.525, y: 1.575, radius: 0.075}}
+  - {circle: {x: 0.975, y: 1.575, radius: 0.075}}
+  - {circle: {x: 1.125, y: 1.575, radius: 0.075}}
+  - {circle: {x: 2.475, y: 1.575, radius: 0.075}}
+  - {circle: {x: 2.625, y: 1.575, radius: 0.075}}
+  - {circle: {x: 2.925, y: 1.575, radius: 0.075}}
+  - {circle: {x: 3.075, y: 1.575, radius: 0.075}}
+  - {circle: {x: 3.825, y: 1.575, radius: 0.075}}
+  - {circle: {x: 3.975, y: 1.575, radius: 0.075}}
+  - {circle: {x: 4.125, y: 1.575, radius: 0.075}}
+  - {circle: {x: -0.825, y: 1.725, radius: 0.075}}
+  - {circle: {x: -0.525, y: 1.725, radius: 0.075}}
+  - {circle: {x: 0.975, y: 1.725, radius: 0.075}}
+  - {circle: {x: 1.125, y: 1.725, radius: 0.075}}
+  - {circle: {x: 3.075, y: 1.725, radius: 0.075}}
+  - {circle: {x: 3.225, y: 1.725, radius: 0.075}}
+  - {circle: {x: 3.825, y: 1.725, radius: 0.075}}
+  - {circle: {x: 3.975, y: 1.725, radius: 0.075}}
+  - {circle: {x: -0.825, y: 1.875, radius: 0.075}}
+  - {circle: {x: -0.675, y: 1.875, radius: 0.075}}
+  - {circle: {x: -0.525, y: 1.875, radius: 0.075}}
+robot:
+  radius: 0.105
+  omega_min: -2
+  omega_max: 2
+  v_min: 0
+  v_max: 0.34000000000000002
+  max_linear_accel: 0
+  max_angular_accel: 0
+lidar:
+  beams: 10
+  angle_min_deg: -90
+  angle_max_deg: 90
+  range_max: 3.5
+  noise_stddev: 0
+sim:
+  dt: 0.10000000000000001
