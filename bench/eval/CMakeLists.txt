@@ -1,2 +1,3 @@
 # Evaluation and classical planners: planner decision time, shortest-path queries.
-target_sources(sacnav_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/eval_bench.cpp)
+target_sources(sacnav_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/eval_bench.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/distance_field_bench.cpp)
