@@ -1,5 +1,6 @@
 // Simulator and environment throughput on one core: env steps per second per paper scene with the
-// paper's 10 beams and with a 360-beam scan, and raw rays per second.
+// paper's 10 beams and with a 360-beam scan, and raw rays per second; env steps on generated dense
+// worlds (~300 obstacles) with the grid broad phase and with brute force.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "sacnav/env/nav_env.hpp"
 #include "sacnav/sim/sim.hpp"
+#include "sacnav/worlds/generator.hpp"
 
 namespace sacnav {
 namespace {
@@ -27,10 +29,32 @@ Scenario load(int index, int beams) {
   return s;
 }
 
+/// Generated dense worlds: a default cellular world (BARN-style, ~300 circles) and a clutter world
+/// with ~300 mixed shapes. Generated once (the exact solvability check takes a few seconds).
+const Scenario& dense_world(int index) {
+  static const std::vector<Scenario> worlds = [] {
+    std::vector<Scenario> list;
+    GeneratorConfig c;
+    list.push_back(generate_world(c, 900000));
+    c.family = "clutter";
+    c.clutter.width = 10.0;
+    c.clutter.height = 6.0;
+    c.clutter.density = 0.2;
+    c.clutter.size_min = 0.06;
+    c.clutter.size_max = 0.16;
+    c.clutter.circle_weight = 0.6;
+    c.clutter.box_weight = 0.25;
+    c.clutter.convex_weight = 0.1;
+    c.clutter.concave_weight = 0.05;
+    list.push_back(generate_world(c, 900000));
+    return list;
+  }();
+  return worlds[static_cast<std::size_t>(index)];
+}
+
 /// Steps the env with a fixed pseudo-random action sequence; episodes that end are reset (sampled
 /// start/goal so that the robot visits the whole scene rather than one corridor).
-void env_steps(benchmark::State& state, int scene, int beams) {
-  auto scenario = std::make_shared<const Scenario>(load(scene, beams));
+void env_steps_in(benchmark::State& state, std::shared_ptr<const Scenario> scenario) {
   EnvConfig config;
   config.start_goal = StartGoalMode::kSampled;
   NavEnv env(scenario, config);
@@ -50,6 +74,36 @@ void env_steps(benchmark::State& state, int scene, int beams) {
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["episodes"] = static_cast<double>(resets);
+}
+
+void env_steps(benchmark::State& state, int scene, int beams) {
+  env_steps_in(state, std::make_shared<const Scenario>(load(scene, beams)));
+}
+
+/// sim::step on a generated dense world with a random action sequence; reset to the start on
+/// collision.
+void dense_sim_steps(benchmark::State& state, int world) {
+  const Scenario& s = dense_world(world);
+  SimState sim;
+  Rng rng(2);
+  reset_state(s, sim, s.start, rng);
+  std::vector<Action> actions(4096);
+  for (auto& a : actions) a = {rng.uniform(-2.0, 2.0), rng.uniform(0.0, 0.34)};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    step(s, sim, actions[i++ & 4095], rng);
+    benchmark::DoNotOptimize(sim.ranges.data());
+    if (sim.collided) reset_state(s, sim, s.start, rng);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+/// A generated dense world; `brute_force` drops the grid broad phase (the search before it).
+void dense_env_steps(benchmark::State& state, int world, bool brute_force) {
+  Scenario s = dense_world(world);
+  if (brute_force) s.geometry.grid = SceneGeometry::Grid{};
+  state.counters["obstacles"] = static_cast<double>(s.obstacles.size());
+  env_steps_in(state, std::make_shared<const Scenario>(std::move(s)));
 }
 
 /// Rays per second: a 360-beam scan alone from random poses, counted per ray.
@@ -83,6 +137,22 @@ const int kRegistered = [] {
     benchmark::RegisterBenchmark(("BM_Rays360/" + scene).c_str(), [i](benchmark::State& st) {
       rays(st, i);
     })->MinWarmUpTime(0.2);
+  }
+  // BM_SimStepDense/<world>: the simulator step alone (no env, no resets but after collisions).
+  for (int w = 0; w < 2; ++w) {
+    benchmark::RegisterBenchmark((std::string("BM_SimStepDense/") + (w == 0 ? "cellular" : "clutter")).c_str(),
+                                 [w](benchmark::State& st) { dense_sim_steps(st, w); })
+        ->MinWarmUpTime(0.2);
+  }
+  // BM_EnvStepDense/<world> and BM_EnvStepDenseBrute/<world>: 10 beams, generated worlds.
+  const char* const worlds[] = {"cellular", "clutter"};
+  for (int w = 0; w < 2; ++w) {
+    benchmark::RegisterBenchmark((std::string("BM_EnvStepDense/") + worlds[w]).c_str(),
+                                 [w](benchmark::State& st) { dense_env_steps(st, w, false); })
+        ->MinWarmUpTime(0.2);
+    benchmark::RegisterBenchmark((std::string("BM_EnvStepDenseBrute/") + worlds[w]).c_str(),
+                                 [w](benchmark::State& st) { dense_env_steps(st, w, true); })
+        ->MinWarmUpTime(0.2);
   }
   return 0;
 }();
