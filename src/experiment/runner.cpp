@@ -97,7 +97,8 @@ struct Task {
   std::vector<std::string> args;
   std::string log;
   std::string marker;  ///< the file whose existence means the task succeeded
-  std::string step;    ///< train, eval or baseline
+  std::string step;    ///< train, resume, eval or baseline
+  bool training{false};
 };
 
 /// The next task of a run that is not done.
@@ -115,14 +116,16 @@ Task next_task(const Grid& grid, const GridRun& run, const std::string& program)
   }
   if (!path_exists(train_marker(run.dir))) {
     t.args = {program, "train", "--quiet"};
-    if (path_exists(run.dir + "/checkpoint/state.bin")) {
+    const bool resume = path_exists(run.dir + "/checkpoint/state.bin");
+    if (resume) {
       t.args.insert(t.args.end(), {"--resume", run.dir});
     } else {
       t.args.insert(t.args.end(), {"--config", run.request, "--out", run.dir});
     }
     t.log = run.log;
     t.marker = train_marker(run.dir);
-    t.step = "train";
+    t.step = resume ? "resume" : "train";
+    t.training = true;
     return t;
   }
   // The trained policy is evaluated on the scene its run folder holds (written by the trainer).
@@ -157,6 +160,22 @@ pid_t launch(const Task& task) {
     std::_Exit(127);
   }
   return pid;
+}
+
+/// One line per worker start in <root>/claims/<tag>.history: host, PID, time, step (appended with
+/// O_APPEND: lines of concurrent writers do not interleave).
+void append_history(const std::string& root, const GridRun& run, const Task& task) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%s %lld %.3f %s\n", host_name().c_str(),
+                static_cast<long long>(::getpid()), unix_time_now(), task.step.c_str());
+  const std::string path = root + "/claims/" + run.tag + ".history";
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) return;
+  const std::size_t length = std::strlen(line);
+  if (::write(fd, line, length) != static_cast<ssize_t>(length)) {
+    std::fprintf(stderr, "warning: %s: could not append\n", path.c_str());
+  }
+  ::close(fd);
 }
 
 int exit_code_of(int status) {
@@ -360,6 +379,7 @@ int run_grid(const Grid& grid, const RunnerOptions& options) {
       }
       ::unlink(failed_path(grid.root, run.tag).c_str());
       Task task = next_task(grid, run, options.program);
+      append_history(grid.root, run, task);
       const pid_t pid = launch(task);
       running.emplace(pid, Active{*it, std::move(*claim), std::move(task)});
       it = waiting.erase(it);
@@ -381,6 +401,7 @@ int run_grid(const Grid& grid, const RunnerOptions& options) {
       }
       if (ok && !run_done(run)) {
         Task task = next_task(grid, run, options.program);
+        append_history(grid.root, run, task);
         const pid_t next = launch(task);
         active.task = std::move(task);
         running.emplace(next, std::move(active));
@@ -421,14 +442,14 @@ int run_grid(const Grid& grid, const RunnerOptions& options) {
       for (const int i : selected) done_now += tasks_done(grid.runs[static_cast<std::size_t>(i)]);
       p.tasks_done = static_cast<double>(done_now - task_finished);
       for (const auto& [child, active] : running) {
-        if (active.task.step == "train") {
+        if (active.task.training) {
           p.tasks_done += run_fraction(grid.runs[static_cast<std::size_t>(active.run)]);
         }
       }
       char extra[256];
       std::snprintf(extra, sizeof extra, "running %zu, waiting %zu, done here %d", running.size(),
                     waiting.size(), finished_here);
-      if (running.size() == 1 && running.begin()->second.task.step == "train") {
+      if (running.size() == 1 && running.begin()->second.task.training) {
         const GridRun& run = grid.runs[static_cast<std::size_t>(running.begin()->second.run)];
         const auto progress = experiment_detail::read_run_progress(run.dir);
         std::snprintf(extra, sizeof extra, "%s: episode %lld, %lld steps, success(10) %.1f",
