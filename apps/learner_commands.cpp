@@ -208,6 +208,7 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
     if (cmd.count("--eval-every")) config.eval_every = args.config.eval_every;
     if (cmd.count("--eval-episodes")) config.eval_episodes = args.config.eval_episodes;
     if (cmd.count("--updates-per-step")) config.updates_per_step = args.config.updates_per_step;
+    if (cmd.count("--update-every")) config.update_every = args.config.update_every;
     if (cmd.count("--hidden")) config.sac.hidden = parse_hidden_sizes(args.hidden, "--hidden");
     if (args.out.empty()) throw InputError("option --out: required (the run folder)");
   }
@@ -250,9 +251,9 @@ void add_train_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("train", "Train SAC on a scenario (or Pendulum) into a run folder");
   TrainConfig& c = args->config;
-  cmd->add_option("--algo", c.algo, "sac | per-sac | ep-per-sac")->capture_default_str();
+  cmd->add_option("--algo", c.algo, "sac | per-sac | ep-per-sac (unknown values: exit 2)")->capture_default_str();
   cmd->add_option("--env", c.env, "nav (needs --scenario) | pendulum")->capture_default_str();
-  cmd->add_option("--scenario", c.scenario, "scenario file (env nav)");
+  cmd->add_option("--scenario", c.scenario, "scenario file, folder or comma-separated list (env nav)");
   cmd->add_option("--config", args->config_file, "YAML file with training settings (TrainConfig)");
   cmd->add_option("--seed", c.seed, "seed of every random stream")->capture_default_str();
   cmd->add_option("--episodes", c.episodes, "budget in episodes");
@@ -267,6 +268,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--warmup", c.warmup_steps, "random-action steps before learning")
       ->capture_default_str();
   cmd->add_option("--updates-per-step", c.updates_per_step, "gradient steps per env step")
+      ->capture_default_str();
+  cmd->add_option("--update-every", c.update_every,
+                  "environment steps per update round (update-to-data ratio = "
+                  "updates-per-step / update-every)")
       ->capture_default_str();
   cmd->add_option("--eval-every", c.eval_every, "episodes between deterministic evaluations")
       ->capture_default_str();

@@ -198,6 +198,9 @@ void validate_train_config(const TrainConfig& c, const std::string& source) {
   if (c.warmup_steps < 0) bad("warmup_steps", std::to_string(c.warmup_steps), "must be >= 0");
   if (c.updates_per_step < 0)
     bad("updates_per_step", std::to_string(c.updates_per_step), "must be >= 0");
+  if (c.update_every < 1 || c.update_every > 1000) {
+    bad("update_every", std::to_string(c.update_every), "must be in [1, 1000]");
+  }
   if (c.buffer_capacity < 1)
     bad("buffer_capacity", std::to_string(c.buffer_capacity), "must be >= 1");
   if (c.eval_every < 0) bad("eval_every", std::to_string(c.eval_every), "must be >= 0");
@@ -550,6 +553,7 @@ class Run {
     nlohmann::json meta = {{"algo", config_.algo},         {"env", config_.env},
                            {"scenario", config_.scenario}, {"seed", config_.seed},
                            {"episodes", p_.episodes_done}, {"updates", agent_->updates()},
+                           {"total_steps", p_.total_steps},
                            {"commit", options_.commit}};
     if (config_.env == "nav") {
       auto* nav = static_cast<NavTrainingEnv*>(env_.get());
@@ -631,6 +635,14 @@ class Run {
     ++p_.evals_done;
     // policy_best.sacnav: the policy of the best periodic evaluation (deterministic, eval seeds).
     if (beats_previous_evals(e.success_rate, e.mean_return)) write_policy("policy_best.sacnav");
+    // policies/: the policy of every periodic evaluation, for held-out learning curves.
+    if (config_.keep_policies) {
+      make_dir(dir_ + "/policies");
+      char name[64];
+      std::snprintf(name, sizeof name, "policies/step-%010lld.sacnav",
+                    static_cast<long long>(p_.total_steps));
+      write_policy(name);
+    }
     std::ofstream csv(dir_ + "/evals.csv", std::ios::app);
     csv << p_.episodes_done << "," << p_.total_steps << "," << agent_->updates() << ","
         << csv_number(e.mean_return) << "," << csv_number(e.success_rate) << ","
@@ -694,7 +706,8 @@ class Run {
         ++p_.ep_steps;
         ++p_.total_steps;
         // Learn.
-        if (p_.total_steps >= config_.warmup_steps && replay_->size() >= batch) {
+        if (p_.total_steps >= config_.warmup_steps && replay_->size() >= batch &&
+            p_.total_steps % config_.update_every == 0) {
           for (int k = 0; k < config_.updates_per_step; ++k) {
             replay_->sample(batch_, sample_rng_, budget_fraction());
             const bool actor_batch = replay_->samples_actor_batch();

@@ -53,11 +53,13 @@ struct TrainConfig {
   int episodes{0};          ///< budget in episodes (0: use steps)
   std::int64_t steps{0};    ///< budget in environment steps, checked at episode ends
   std::int64_t warmup_steps{1000};        ///< uniform random actions before the first update
-  int updates_per_step{1};                ///< gradient steps per environment step after warm-up
+  int updates_per_step{1};                ///< gradient steps per update round after warm-up
+  int update_every{1};  ///< environment steps between update rounds (UTD = updates_per_step / it)
   std::int64_t buffer_capacity{1000000};  ///< transitions
   int eval_every{10};         ///< episodes between deterministic evaluations (0: only at the end)
   int eval_episodes{1};       ///< episodes per evaluation (nav fixed start/goal: 1 suffices)
   int checkpoint_every{10};   ///< episodes between checkpoints (0: only at the end / on signal)
+  bool keep_policies{false};  ///< also write policies/step-<total steps>.sacnav at every evaluation
   int threads{1};             ///< LibTorch intra-op and OpenBLAS threads
   std::string device{"cpu"};  ///< cpu or cuda
   SacConfig sac;
@@ -73,11 +75,13 @@ struct TrainConfig {
     v.field("episodes", episodes, "episodes (0 = use steps)");
     v.field("steps", steps, "environment steps");
     v.field("warmup_steps", warmup_steps, "steps of random actions");
-    v.field("updates_per_step", updates_per_step, "gradient steps per environment step");
+    v.field("updates_per_step", updates_per_step, "gradient steps per update round");
+    v.field("update_every", update_every, "environment steps per update round");
     v.field("buffer_capacity", buffer_capacity, "transitions");
     v.field("eval_every", eval_every, "episodes");
     v.field("eval_episodes", eval_episodes, "episodes");
     v.field("checkpoint_every", checkpoint_every, "episodes");
+    v.field("keep_policies", keep_policies);
     v.field("threads", threads, "threads");
     v.choice("device", device, {"cpu", "cuda"});
     v.section("sac", sac);
