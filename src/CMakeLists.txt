@@ -5,6 +5,8 @@ add_library(sacnav_core
   sim/scenario.cpp
   sim/sim.cpp
   env/nav_env.cpp
+  env/observation.cpp
+  env/scenario_paths.cpp
   env/distance_field.cpp
 )
 add_library(sacnav::core ALIAS sacnav_core)
