@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include "sacnav/core/error.hpp"
@@ -30,10 +31,30 @@ const char* control_state_name(ControlState state) {
   return "unknown";
 }
 
+void check_policy_sensor(const Policy& policy, const LidarConfig& lidar, const std::string& source) {
+  LidarConfig trained;
+  if (!policy.required_lidar(trained)) return;
+  auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6; };
+  if (trained.beams != lidar.beams || differs(trained.angle_min_deg, lidar.angle_min_deg) ||
+      differs(trained.angle_max_deg, lidar.angle_max_deg) ||
+      differs(trained.range_max, lidar.range_max)) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "%s: the policy (%s) was trained with %d beams from %.4g to %.4g deg capped at "
+                  "%.4g m, but lidar/beams = %d, lidar/angle_min_deg = %.4g, lidar/angle_max_deg "
+                  "= %.4g, lidar/range_max = %.4g: set the lidar parameters to the policy's",
+                  source.c_str(), policy.name().c_str(), trained.beams, trained.angle_min_deg,
+                  trained.angle_max_deg, trained.range_max, lidar.beams, lidar.angle_min_deg,
+                  lidar.angle_max_deg, lidar.range_max);
+    throw InputError(text);
+  }
+}
+
 ControlCore::ControlCore(const PlannerNodeConfig& config, Policy& policy)
     : config_(config),
       policy_(policy),
       converter_(SectorLayout::from_lidar(config.lidar, config.sector_half_width_deg)) {
+  check_policy_sensor(policy, config.lidar, "planner node");
   const int sectors = converter_.layout().sectors;
   observation_.ranges.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
   scan_buffer_.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);

@@ -262,3 +262,43 @@ TEST_F(ControlCoreTest, ShutdownStopsForGood) {
 
 }  // namespace
 }  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+// A policy that names the sensor it was trained with (as version-2 policy files do).
+class SensorPolicy final : public Policy {
+ public:
+  LidarConfig trained;
+  Action act(const Observation&) override { return {}; }
+  std::string name() const override { return "sensor-policy"; }
+  bool required_lidar(LidarConfig& lidar) const override {
+    lidar = trained;
+    return true;
+  }
+};
+
+TEST(ControlCoreSensor, RefusesALidarThatDiffersFromThePolicys) {
+  PlannerNodeConfig config;  // the paper's 10 beams over the front 180 deg
+  SensorPolicy policy;
+  policy.trained = config.lidar;
+  EXPECT_NO_THROW(ControlCore(config, policy));
+  policy.trained.beams = 108;
+  policy.trained.angle_min_deg = -180.0;
+  policy.trained.angle_max_deg = 180.0 - 360.0 / 108;
+  try {
+    ControlCore core(config, policy);
+    FAIL() << "mismatched sensor accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("lidar/beams = 10"), std::string::npos) << what;
+    EXPECT_NE(what.find("108 beams"), std::string::npos) << what;
+  }
+  config.lidar = policy.trained;
+  EXPECT_NO_THROW(ControlCore(config, policy));
+  config.lidar.range_max = 5.0;
+  EXPECT_THROW(ControlCore(config, policy), InputError);
+}
+
+}  // namespace
+}  // namespace sacnav

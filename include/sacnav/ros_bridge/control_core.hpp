@@ -2,6 +2,7 @@
 // The planner node's logic without ROS: input freshness, goal handling, observation building,
 // the policy call, NaN checks and limits. The node feeds it messages and publishes what tick()
 // returns. Nothing here allocates after construction.
+#include <string>
 #include <vector>
 
 #include "sacnav/env/policy.hpp"
@@ -35,6 +36,11 @@ struct ControlOutput {
   /// without scan
   double min_range{-1.0};
 };
+
+/// Throws InputError naming `source` and every lidar parameter when the policy names the sensor
+/// it was trained with (policy file version 2) and `lidar` differs from it (beams, angles within
+/// 1e-6 deg, range cap). Policies that name no sensor pass.
+void check_policy_sensor(const Policy& policy, const LidarConfig& lidar, const std::string& source);
 
 class ControlCore {
  public:
