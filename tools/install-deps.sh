@@ -24,6 +24,9 @@ packages=(
 if [ "$want_torch" = 1 ]; then
   # libopenblas-dev must be named: without it torch falls back to the reference BLAS (35x slower).
   packages+=(libtorch-dev libopenblas-dev python3-torch)
+  # Experiment grids as Slurm job arrays (sacnav experiment --slurm); the test starts its own
+  # single-node cluster with these daemons.
+  packages+=(slurm-wlm munge)
 fi
 if [ "$want_ros" = 1 ]; then
   packages+=(

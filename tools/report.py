@@ -103,10 +103,13 @@ def load_json(path):
 def discover(root):
     runs = {}  # (algo, scene) -> list of run dicts
     for algo in sorted(os.listdir(root)):
-        if algo in ("logs", "requests", "baselines", "report") or not os.path.isdir(os.path.join(root, algo)):
+        # Not algorithms: the runner's logs, requests, claims and Slurm scripts, the baselines.
+        if algo in ("logs", "requests", "claims", "slurm", "baselines", "report") or not os.path.isdir(os.path.join(root, algo)):
             continue
         for scene in sorted(os.listdir(os.path.join(root, algo))):
             scene_dir = os.path.join(root, algo, scene)
+            if not os.path.isdir(scene_dir):
+                continue
             for seed_dir in sorted(os.listdir(scene_dir)):
                 d = os.path.join(scene_dir, seed_dir)
                 if not seed_dir.startswith("seed-") or not os.path.exists(os.path.join(d, "episodes.csv")):
