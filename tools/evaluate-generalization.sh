@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The generalist evaluation of docs/GENERALIZATION.md: DWA, APF and each given policy on the
+# fixed test set (scenarios/test: 200 generated worlds, their own start/goal pair + 2 sampled
+# pairs each) and on the seven paper scenes (their pair + 50 sampled pairs each), seed 1000;
+# policies also with --global-plan shortest. Results: OUT/<name>-<set>[-plan]/eval.json; tables
+# with tools/generalization.py table.
+#   tools/evaluate-generalization.sh runs/eval models/generalist.sacnav models/generalist-paper-obs.sacnav
+set -euo pipefail
+out=${1:?usage: tools/evaluate-generalization.sh OUT [POLICY...]}
+shift
+S=${SACNAV:-build/release/apps/sacnav}
+env_config=configs/eval/env.yaml
+run() {  # name set tag args...
+  local name=$1 set=$2 tag=$3
+  shift 3
+  local folder sampled
+  case $set in
+    test) folder=scenarios/test sampled=2 ;;
+    paper) folder=scenarios/paper sampled=50 ;;
+  esac
+  local dir=$out/$name-$set$tag
+  [ -f "$dir/eval.json" ] && return 0
+  nice -n 8 "$S" eval "$@" --scenario "$folder" --episodes 1 --sampled $sampled --seed 1000 \
+    --env-config $env_config --no-trajectories --out "$dir" > "$dir.log"
+}
+mkdir -p "$out"
+for planner in dwa apf; do
+  for set in test paper; do run $planner $set "" --planner $planner; done
+done
+for policy in "$@"; do
+  name=$(basename "$policy" .sacnav)
+  for set in test paper; do
+    run "$name" $set "" --policy "$policy"
+    run "$name" $set -plan --policy "$policy" --global-plan shortest
+  done
+done

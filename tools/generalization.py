@@ -1,0 +1,153 @@
+#!/usr/bin/python3
+"""Figures and tables of docs/GENERALIZATION.md, from result files only.
+
+  tools/generalization.py curves RUN --worlds DIR [--sacnav BIN] [--every K]
+      Evaluates every policy snapshot RUN/policies/step-N.sacnav (train with keep_policies: true)
+      on the held-out validation worlds DIR (fixed pair of each world), writes RUN/curves.csv
+      (total_steps, wall_time_s, success, collision, timeout, spl) and RUN/curves.png
+      (held-out success against wall-clock time). Snapshots already in curves.csv are skipped.
+
+  tools/generalization.py table NAME=EVAL_JSON [NAME=EVAL_JSON ...]
+      Prints a markdown table: per family (and overall) success, collision, timeout and SPL of
+      each planner, with 95 % intervals, from multi-world eval.json files (sacnav eval over a
+      folder). Families missing in a file are shown as '-'.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+
+def summary_row(summary):
+    a = summary["all"]
+    return {
+        "episodes": a["episodes"],
+        "success": a["success"],
+        "collision": a["collision"],
+        "timeout": a["timeout"],
+        "spl": a["spl"],
+    }
+
+
+def wall_time_at(run, steps):
+    """Wall-clock seconds of the run when it had done `steps` environment steps."""
+    best = None
+    with open(os.path.join(run, "episodes.csv")) as f:
+        for row in csv.DictReader(f):
+            if int(row["total_steps"]) <= steps:
+                best = float(row["wall_time_s"])
+            else:
+                break
+    return best if best is not None else 0.0
+
+
+def curves(args):
+    run = args.run
+    folder = os.path.join(run, "policies")
+    snapshots = sorted(p for p in os.listdir(folder) if p.endswith(".sacnav"))
+    snapshots = snapshots[:: args.every] + ([snapshots[-1]] if snapshots[-1:] else [])
+    out_csv = os.path.join(run, "curves.csv")
+    done = {}
+    if os.path.exists(out_csv):
+        with open(out_csv) as f:
+            for row in csv.DictReader(f):
+                done[int(row["total_steps"])] = row
+    for name in dict.fromkeys(snapshots):
+        steps = int(name[len("step-"):-len(".sacnav")])
+        if steps in done:
+            continue
+        out = os.path.join(run, "curves", name[:-len(".sacnav")])
+        cmd = [args.sacnav, "eval", "--policy", os.path.join(folder, name), "--scenario",
+               args.worlds, "--episodes", "1", "--sampled", "0", "--seed", "1000",
+               "--no-trajectories", "--out", out]
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        with open(os.path.join(out, "eval.json")) as f:
+            s = summary_row(json.load(f)["aggregate"]["summary"])
+        done[steps] = {
+            "total_steps": steps,
+            "wall_time_s": wall_time_at(run, steps),
+            "success": s["success"]["rate"],
+            "collision": s["collision"]["rate"],
+            "timeout": s["timeout"]["rate"],
+            "spl": s["spl"]["mean"],
+        }
+        print(f"{name}: success {done[steps]['success']:.2f}", file=sys.stderr)
+    rows = [done[k] for k in sorted(done)]
+    tmp = out_csv + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["total_steps", "wall_time_s", "success", "collision",
+                                          "timeout", "spl"])
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, out_csv)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    t = [float(r["wall_time_s"]) / 60 for r in rows]
+    ax.plot(t, [float(r["success"]) for r in rows], label="success")
+    ax.plot(t, [float(r["collision"]) for r in rows], label="collision")
+    ax.plot(t, [float(r["spl"]) for r in rows], label="SPL")
+    ax.set_xlabel("wall-clock time of training (min)")
+    ax.set_ylabel("held-out validation worlds")
+    ax.set_ylim(0, 1)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "curves.png"), dpi=120)
+
+
+def cell(p, key="rate"):
+    return f"{p[key]:.2f} [{p['ci_low']:.2f}, {p['ci_high']:.2f}]"
+
+
+def table(args):
+    results = []
+    for item in args.results:
+        name, path = item.split("=", 1)
+        with open(path) as f:
+            j = json.load(f)
+        groups = {g["name"]: summary_row(g["summary"]) for g in j["families"]}
+        groups["all"] = summary_row(j["aggregate"]["summary"])
+        results.append((name, groups))
+    families = []
+    for _, groups in results:
+        for fam in groups:
+            if fam not in families and fam != "all":
+                families.append(fam)
+    families.append("all")
+    print("| family | planner | episodes | success | collision | timeout | SPL |")
+    print("|---|---|---|---|---|---|---|")
+    for fam in families:
+        for name, groups in results:
+            g = groups.get(fam)
+            if g is None:
+                print(f"| {fam} | {name} | - | - | - | - | - |")
+                continue
+            print(f"| {fam} | {name} | {g['episodes']} | {cell(g['success'])} | "
+                  f"{cell(g['collision'])} | {cell(g['timeout'])} | "
+                  f"{g['spl']['mean']:.3f} [{g['spl']['ci_low']:.3f}, {g['spl']['ci_high']:.3f}] |")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("curves")
+    c.add_argument("run")
+    c.add_argument("--worlds", required=True)
+    c.add_argument("--sacnav", default="build/release/apps/sacnav")
+    c.add_argument("--every", type=int, default=1)
+    t = sub.add_parser("table")
+    t.add_argument("results", nargs="+")
+    args = parser.parse_args()
+    if args.command == "curves":
+        curves(args)
+    else:
+        table(args)
+
+
+if __name__ == "__main__":
+    main()
