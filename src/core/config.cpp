@@ -1,7 +1,9 @@
 #include "sacnav/core/config.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <cerrno>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/write_fault.hpp"
 #include "core/yaml_archive.hpp"
 
 namespace sacnav {
@@ -21,19 +24,125 @@ void demand_failed(const char* condition, const char* file, int line) {
 
 namespace detail {
 
+namespace {
+// Flow-style text of `node`, at most `budget` characters (then "..."): bounded even for a node
+// that an alias bomb makes exponentially large, which YAML::Emitter would expand in full.
+void describe_into(const YAML::Node& node, std::string& out, std::size_t budget) {
+  if (out.size() > budget) return;
+  if (!node.IsDefined() || node.IsNull()) {
+    out += "null";
+  } else if (node.IsScalar()) {
+    out += node.Scalar().substr(0, budget + 1);
+  } else if (node.IsSequence()) {
+    out += "[";
+    bool first = true;
+    for (const auto& item : node) {
+      if (out.size() > budget) break;
+      if (!first) out += ", ";
+      first = false;
+      describe_into(item, out, budget);
+    }
+    out += "]";
+  } else if (node.IsMap()) {
+    out += "{";
+    bool first = true;
+    for (const auto& entry : node) {
+      if (out.size() > budget) break;
+      if (!first) out += ", ";
+      first = false;
+      describe_into(entry.first, out, budget);
+      out += ": ";
+      describe_into(entry.second, out, budget);
+    }
+    out += "}";
+  }
+}
+
+// Counts the nodes of a document as the parser reports them (aliases count once), and throws once
+// there are more than kMaxYamlNodes: the event pass builds nothing, so memory stays bounded.
+class NodeCounter final : public YAML::EventHandler {
+ public:
+  explicit NodeCounter(const std::string& source) : source_(source) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { count(); }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { count(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    count();
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    count();
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    count();
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void count() {
+    if (++nodes_ > kMaxYamlNodes) {
+      throw InputError(source_ + ": YAML document has more than " + std::to_string(kMaxYamlNodes) +
+                       " nodes (limit)");
+    }
+  }
+  const std::string& source_;
+  std::size_t nodes_{0};
+};
+
+// Visits the document with every alias expanded, stopping past kMaxYamlNodes nodes: a few
+// anchors referenced many times (an alias bomb) would make the readers walk an exponential tree.
+void count_expanded(const YAML::Node& node, std::size_t& visited, const std::string& source) {
+  if (++visited > kMaxYamlNodes) {
+    throw InputError(source + ": YAML document has more than " + std::to_string(kMaxYamlNodes) +
+                     " nodes once its aliases are expanded (limit; an alias bomb?)");
+  }
+  if (node.IsSequence()) {
+    for (const auto& item : node) count_expanded(item, visited, source);
+  } else if (node.IsMap()) {
+    for (const auto& entry : node) {
+      count_expanded(entry.first, visited, source);
+      count_expanded(entry.second, visited, source);
+    }
+  }
+}
+}  // namespace
+
 std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "null";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  std::string text = out.c_str();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  constexpr std::size_t kLimit = 60;
+  std::string text;
+  describe_into(node, text, kLimit);
+  if (node.IsDefined() && node.IsScalar()) {
+    if (text.size() > kLimit) text = text.substr(0, kLimit - 3) + "...";
+    return "'" + text + "'";
+  }
+  if (text.size() > kLimit) text = text.substr(0, kLimit - 3) + "...";
   return text;
 }
 
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  if (text.size() > kMaxYamlBytes) {
+    throw InputError(source + ": " + std::to_string(text.size()) +
+                     " bytes is too large for a YAML file (limit " +
+                     std::to_string(kMaxYamlBytes) + " bytes)");
+  }
   try {
-    return YAML::Load(text);
+    // Pass 1 counts nodes without building them; pass 2 builds the tree; pass 3 bounds the tree
+    // with its aliases expanded.
+    {
+      std::istringstream stream(text);
+      YAML::Parser parser(stream);
+      NodeCounter counter(source);
+      while (parser.HandleNextDocument(counter)) {
+      }
+    }
+    YAML::Node root = YAML::Load(text);
+    std::size_t visited = 0;
+    count_expanded(root, visited, source);
+    return root;
   } catch (const YAML::Exception& e) {
     throw InputError(source + ": YAML parse error at line " + std::to_string(e.mark.line + 1) +
                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
@@ -269,7 +378,7 @@ void read_yaml_text(const std::string& text, const std::string& source,
 }
 
 void read_yaml_file(const std::string& path, const std::function<void(FieldVisitor&)>& visit) {
-  read_yaml_text(read_text_file(path), path, visit);
+  read_yaml_text(read_text_file(path, kMaxYamlBytes), path, visit);
 }
 
 std::string write_yaml_text(const std::function<void(FieldVisitor&)>& visit) {
@@ -278,38 +387,110 @@ std::string write_yaml_text(const std::function<void(FieldVisitor&)>& visit) {
   return writer.str();
 }
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file: " + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(temporary + ": cannot create: " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": cannot open file: " + std::strerror(errno));
+  auto too_large = [&](const std::string& size) {
+    ::close(fd);
+    throw InputError(path + ": " + size + " bytes is larger than the limit of " +
+                     std::to_string(max_bytes) + " bytes for this kind of file");
+  };
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": is a folder, not a file");
+  }
+  std::string text;
+  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode)) {
+    const auto size = static_cast<std::uint64_t>(info.st_size);
+    if (size > max_bytes) too_large(std::to_string(size));
+    text.reserve(static_cast<std::size_t>(size));
+  }
+  // Read to the end (a pipe or device has no size): never more than max_bytes.
+  char chunk[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
     if (n < 0) {
       if (errno == EINTR) continue;
       const int error = errno;
       ::close(fd);
-      ::unlink(temporary.c_str());
-      throw std::runtime_error(temporary + ": write failed: " + std::strerror(error));
+      throw InputError(path + ": cannot read file: " + std::strerror(error));
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
+      too_large("more than " + std::to_string(max_bytes));
+    }
+    text.append(chunk, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
+}
+
+namespace {
+testing::WriteStep g_fault_step = testing::WriteStep::kNone;
+int g_fault_countdown = 0;
+
+// The step that must fail in this write_file_atomic call (kNone almost always).
+testing::WriteStep take_fault() {
+  if (g_fault_step == testing::WriteStep::kNone || --g_fault_countdown > 0) {
+    return testing::WriteStep::kNone;
+  }
+  const testing::WriteStep step = g_fault_step;
+  g_fault_step = testing::WriteStep::kNone;
+  return step;
+}
+}  // namespace
+
+namespace testing {
+void set_write_fault_injection(WriteStep step, int nth) {
+  g_fault_step = step;
+  g_fault_countdown = nth;
+}
+}  // namespace testing
+
+void write_file_atomic(const std::string& path, const std::string& contents) {
+  using testing::WriteStep;
+  const WriteStep fault = take_fault();
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  const int fd = fault == WriteStep::kOpen
+                     ? (errno = EACCES, -1)
+                     : ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(temporary + ": cannot create: " + std::strerror(errno));
+  auto fail = [&](const std::string& what, int error) {
+    ::unlink(temporary.c_str());
+    throw std::runtime_error(what + ": " + std::strerror(error) + " (" + path +
+                             " was not changed)");
+  };
+  std::size_t written = 0;
+  // An injected partial write stops at half the bytes, as a full disk would.
+  const std::size_t limit =
+      fault == WriteStep::kPartialWrite ? contents.size() / 2 : contents.size();
+  while (written < contents.size()) {
+    ssize_t n = -1;
+    if (written >= limit) {
+      errno = ENOSPC;
+    } else {
+      n = ::write(fd, contents.data() + written, limit - written);
+    }
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      ::close(fd);
+      fail(temporary + ": write failed after " + std::to_string(written) + " of " +
+               std::to_string(contents.size()) + " bytes",
+           error);
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(temporary + ": fsync/close failed: " + std::strerror(errno));
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    ::unlink(temporary.c_str());
-    throw std::runtime_error(path + ": rename failed: " + std::strerror(errno));
-  }
+  const int synced = fault == WriteStep::kFsync ? (errno = EIO, -1) : ::fsync(fd);
+  const int sync_error = errno;
+  // close() always, even after a failed fsync (the descriptor must not leak).
+  const int closed = ::close(fd);
+  if (synced != 0) fail(temporary + ": fsync failed", sync_error);
+  if (closed != 0) fail(temporary + ": close failed", errno);
+  const int renamed =
+      fault == WriteStep::kRename ? (errno = EXDEV, -1) : ::rename(temporary.c_str(), path.c_str());
+  if (renamed != 0) fail(path + ": rename of the temporary file failed", errno);
   const std::size_t slash = path.find_last_of('/');
   const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
   const int dir = ::open(folder.empty() ? "/" : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

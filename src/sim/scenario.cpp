@@ -12,6 +12,10 @@ namespace sacnav {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Input limits (docs/SCENARIOS.md, docs/RELIABILITY.md): the polygon check is quadratic in its
+// points; the largest generated world has about 550 obstacles.
+constexpr std::size_t kMaxObstacles = 100000;
+constexpr std::size_t kMaxPolygonPoints = 10000;
 
 std::string number(double value) {
   std::ostringstream out;
@@ -99,6 +103,11 @@ Obstacle read_obstacle(const YAML::Node& item, const std::string& source, const 
     if (!points.IsSequence()) {
       throw InputError(source + ": key '" + body_path +
                        ".points': expected a list of [x, y], got " + detail::describe(points));
+    }
+    if (points.size() > kMaxPolygonPoints) {
+      throw InputError(source + ": key '" + body_path + ".points': " +
+                       std::to_string(points.size()) + " points, more than the limit of " +
+                       std::to_string(kMaxPolygonPoints));
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       o.polygon.points.push_back(
@@ -432,6 +441,10 @@ void validate_scenario(const Scenario& s) {
   if (!(s.sim.dt > 0.0 && s.sim.dt <= 10.0)) invalid(s, "sim.dt", "must be in (0, 10] s", s.sim.dt);
   if (s.max_steps < 1) invalid(s, "max_steps", "must be >= 1", s.max_steps);
 
+  if (s.obstacles.size() > kMaxObstacles) {
+    invalid(s, "obstacles", "more obstacles than the limit of " + std::to_string(kMaxObstacles),
+            static_cast<double>(s.obstacles.size()));
+  }
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     const Obstacle& o = s.obstacles[i];
     const std::string base = "obstacles[" + std::to_string(i) + "]";
@@ -444,6 +457,11 @@ void validate_scenario(const Scenario& s) {
     } else {
       if (o.polygon.points.size() < 3) {
         invalid(s, base + ".polygon.points", "needs at least 3 points",
+                static_cast<double>(o.polygon.points.size()));
+      }
+      if (o.polygon.points.size() > kMaxPolygonPoints) {
+        invalid(s, base + ".polygon.points",
+                "more points than the limit of " + std::to_string(kMaxPolygonPoints),
                 static_cast<double>(o.polygon.points.size()));
       }
       if (!is_simple(o.polygon)) {
@@ -542,6 +560,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
         throw InputError(source + ": key 'obstacles': expected a list, got " +
                          detail::describe(list));
       }
+      if (list.size() > kMaxObstacles) {
+        throw InputError(source + ": key 'obstacles': " + std::to_string(list.size()) +
+                         " obstacles, more than the limit of " + std::to_string(kMaxObstacles));
+      }
       for (std::size_t i = 0; i < list.size(); ++i) {
         s.obstacles.push_back(
             read_obstacle(list[i], source, "obstacles[" + std::to_string(i) + "]"));
@@ -558,7 +580,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 }
 
 Scenario load_scenario(const std::string& path) {
-  return parse_scenario(read_text_file(path), path);
+  return parse_scenario(read_text_file(path, kMaxYamlBytes), path);
 }
 
 std::string scenario_to_yaml(const Scenario& s) {

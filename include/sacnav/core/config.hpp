@@ -2,6 +2,7 @@
 // One description per config struct, used for reading, writing and (later) ROS parameters.
 // Each config struct has a member `void visit(FieldVisitor& v)` listing its fields with units;
 // the YAML reader rejects unknown keys and non-finite numbers, naming the source and key path.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -80,10 +81,22 @@ std::string config_to_yaml(const T& config) {
   return write_yaml_text([&](FieldVisitor& v) { copy.visit(v); });
 }
 
-/// Reads the whole file, or throws InputError naming it.
-std::string read_text_file(const std::string& path);
+/// Input limits (docs/RELIABILITY.md): larger input is an InputError, never an out-of-memory kill
+/// or a multi-minute parse.
+/// Bytes of YAML text (scenario, config): generated worlds are under 100 kB.
+inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
+/// YAML nodes (scalars, sequences, mappings) in one document, counted as parsed and again with
+/// every alias expanded (an alias bomb is refused without being expanded).
+inline constexpr std::size_t kMaxYamlNodes = 1000000;
+/// Bytes read_text_file reads unless told otherwise (checkpoints are the largest files).
+inline constexpr std::size_t kMaxReadBytes = std::size_t{4} << 30;
+
+/// Reads the whole file, or throws InputError naming it; a file (or stream) longer than
+/// `max_bytes` is an InputError, detected before reading where the size is known.
+std::string read_text_file(const std::string& path, std::size_t max_bytes = kMaxReadBytes);
 /// Writes `contents` atomically: a temporary file beside `path`, fsync, rename, fsync of the
-/// folder.
+/// folder. On failure throws std::runtime_error naming the step and the OS error, removes the
+/// temporary file and leaves any previous file at `path` untouched.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
 }  // namespace sacnav
