@@ -71,6 +71,7 @@ std::string absolute_path(const std::string& path) {
   if (::getcwd(buffer, sizeof buffer) == nullptr) return path;
   std::string p = path;
   while (p.rfind("./", 0) == 0) p = p.substr(2);
+  if (p.empty() || p == ".") return buffer;
   return std::string(buffer) + "/" + p;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <sstream>
 
 #include "experiment/files.hpp"
@@ -101,15 +102,25 @@ std::string job_id_of(const std::string& parsable) {
 }  // namespace
 
 double update_cost_ms(const std::vector<int>& hidden, int batch_size) {
-  // Measured points (docs/BENCHMARKS.md, "Quiet-window re-measurement", CPU ms per update).
-  const double w_small = weights_of({256, 256}), ms_small = 6.9;
-  const double w_large = weights_of({512, 512, 512}), ms_large = 49.4;
+  // Measured CPU ms per update, 1 thread, batch 256: 3x512 and 2x256 from docs/BENCHMARKS.md
+  // ("Quiet-window re-measurement"), 2x64 from its 1366 updates/s per core (docs/REPRODUCTION.md).
+  struct Point {
+    double weights, ms;
+  };
+  const Point points[] = {{weights_of({64, 64}), 0.73},
+                          {weights_of({256, 256}), 6.9},
+                          {weights_of({512, 512, 512}), 49.4}};
   const double w = weights_of(hidden);
   double ms = 0.0;
-  if (w <= w_small) {
-    ms = ms_small * w / w_small;
+  if (w <= points[0].weights) {
+    ms = points[0].ms * w / points[0].weights;
   } else {
-    ms = ms_small + (ms_large - ms_small) * (w - w_small) / (w_large - w_small);
+    // Linear between neighbouring points; beyond the largest, along its last segment.
+    std::size_t k = 1;
+    while (k + 1 < std::size(points) && w > points[k].weights) ++k;
+    const Point& a = points[k - 1];
+    const Point& b = points[k];
+    ms = a.ms + (b.ms - a.ms) * (w - a.weights) / (b.weights - a.weights);
   }
   return std::max(0.3, ms * static_cast<double>(batch_size) / 256.0);
 }
@@ -127,8 +138,9 @@ double estimate_run_seconds(const GridRun& run) {
   }
   const double steps =
       c.episodes > 0 ? static_cast<double>(c.episodes) * max_steps : static_cast<double>(c.steps);
-  const double updates =
-      std::max(0.0, steps - static_cast<double>(c.warmup_steps)) * c.updates_per_step;
+  // Update rounds every update_every steps after warm-up, updates_per_step updates each.
+  const double updates = std::max(0.0, steps - static_cast<double>(c.warmup_steps)) *
+                         c.updates_per_step / std::max(1, c.update_every);
   // EP-PER-SAC's composite priority evaluates the target critics once more: ~10 % (BENCHMARKS.md).
   const double per_update = update_cost_ms(c.sac.hidden, c.sac.batch_size) / 1000.0 *
                             (c.algo == "ep-per-sac" ? 1.1 : 1.0);

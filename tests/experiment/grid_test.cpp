@@ -55,7 +55,8 @@ TEST(ExperimentConfig, DefaultsAreTheProgramsDefaults) {
   EXPECT_EQ(c.eval_sampled, 20);
   EXPECT_EQ(c.eval_seed, 1000);
   EXPECT_DOUBLE_EQ(c.stale_after, 600.0);
-  EXPECT_EQ(config_to_yaml(c.train), config_to_yaml(TrainConfig{}));
+  const TrainConfig program_defaults;
+  EXPECT_EQ(config_to_yaml(c.train), config_to_yaml(program_defaults));
 }
 
 TEST(ExperimentConfig, UnknownKeysAndBadValuesNameTheKeyPath) {
@@ -172,7 +173,11 @@ TEST(Shard, ParsesIOfNAndRejectsTheRest) {
 TEST(Slurm, TimeEstimateFromMeasuredUpdateCosts) {
   EXPECT_NEAR(update_cost_ms({512, 512, 512}, 256), 49.4, 1e-9);
   EXPECT_NEAR(update_cost_ms({256, 256}, 256), 6.9, 1e-9);
+  EXPECT_NEAR(update_cost_ms({64, 64}, 256), 0.73, 1e-9);
   EXPECT_NEAR(update_cost_ms({512, 512, 512}, 128), 24.7, 1e-9);
+  const double between = update_cost_ms({128, 128}, 256);
+  EXPECT_GT(between, 0.73);
+  EXPECT_LT(between, 6.9);
   EXPECT_GE(update_cost_ms({16, 16}, 64), 0.3);
   // The paper's run: 800 episodes of at most 1000 steps at 49.4 ms per update: ~11 h.
   GridRun run;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sacnav/core/config.hpp"
-#include "sacnav/rl/trainer.hpp"
+#include "sacnav/rl/train/trainer.hpp"
 
 namespace sacnav {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sacnav/experiment/experiment_config.hpp"
-#include "sacnav/rl/trainer.hpp"
+#include "sacnav/rl/train/trainer.hpp"
 
 namespace sacnav {
 

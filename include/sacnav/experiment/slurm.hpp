@@ -25,10 +25,10 @@ struct SlurmOptions {
   double stale_after{0.0};  ///< > 0: passed on as --stale-after
 };
 
-/// Measured CPU milliseconds of one SAC update (batch 256, 1 thread) for the given hidden layers,
-/// from the table of docs/BENCHMARKS.md (3x512: 49.4 ms, 2x256: 6.9 ms, quiet-window figures of
-/// 2026-12-13 on a 2-core AMD EPYC VM), interpolated in the number of weights of the actor and a
-/// critic, scaled by batch size; at least 0.3 ms (operation overhead).
+/// CPU milliseconds of one SAC update (1 thread) for the given hidden layers, from a table of
+/// measured figures (batch 256, 2-core AMD EPYC VM, 2026-12-13): 3x512 49.4 ms and 2x256 6.9 ms
+/// (docs/BENCHMARKS.md), 2x64 0.73 ms (1366 updates/s, docs/REPRODUCTION.md); interpolated in the
+/// number of weights of the actor and a critic, scaled by batch size; at least 0.3 ms.
 double update_cost_ms(const std::vector<int>& hidden, int batch_size);
 
 /// Upper bound of a run's wall time in seconds: every episode at its step limit, one update per
