@@ -136,8 +136,9 @@ YAML::Node parse_yaml(const std::string& text, const std::string& source) {
       std::istringstream stream(text);
       YAML::Parser parser(stream);
       NodeCounter counter(source);
-      while (parser.HandleNextDocument(counter)) {
-      }
+      // The first document only, as YAML::Load reads: on some malformed text yaml-cpp's parser
+      // reports empty documents without end (found by fuzz_scenario).
+      parser.HandleNextDocument(counter);
     }
     YAML::Node root = YAML::Load(text);
     std::size_t visited = 0;

@@ -39,6 +39,11 @@ SectorLayout SectorLayout::from_lidar(const LidarConfig& lidar, double half_widt
   if (!(lidar.range_max > 0.0) || !std::isfinite(lidar.range_max)) {
     bad("lidar.range_max must be positive and finite, got " + std::to_string(lidar.range_max));
   }
+  if (lidar.beams > 1 && !(lidar.angle_max_deg > lidar.angle_min_deg)) {
+    bad("lidar.angle_max_deg must be > angle_min_deg with " + std::to_string(lidar.beams) +
+        " beams, got " + std::to_string(lidar.angle_min_deg) + " to " +
+        std::to_string(lidar.angle_max_deg));
+  }
   if (!std::isfinite(half_width_deg)) bad("sector half width must be finite");
   constexpr double kDeg = kPi / 180.0;
   SectorLayout layout;
@@ -51,6 +56,9 @@ SectorLayout SectorLayout::from_lidar(const LidarConfig& lidar, double half_widt
   const double widest = lidar.beams > 1 ? 0.5 * layout.spacing : kPi;
   layout.half_width = half_width_deg > 0.0 ? std::min(half_width_deg * kDeg, widest) : widest;
   layout.range_cap = lidar.range_max;
+  if (!(layout.half_width > 0.0)) {  // beams so dense that the spacing underflows
+    bad("the beams' spacing " + std::to_string(layout.spacing) + " rad is too small");
+  }
   return layout;
 }
 

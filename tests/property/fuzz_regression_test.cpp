@@ -1,18 +1,59 @@
-// Inputs the fuzzers (fuzz/) found that once crashed, hung or tripped a sanitizer; each is kept
-// here so the normal suite guards the fix (docs/RELIABILITY.md lists them).
+// Inputs the fuzzers (fuzz/) found that crashed, hung or tripped a sanitizer; each is kept here
+// (and under fuzz/regressions/) so the normal suite guards the fix. docs/RELIABILITY.md lists
+// them.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <limits>
 #include <string>
 
 #include "sacnav/core/config.hpp"
+#include "sacnav/env/nav_env.hpp"
+#include "sacnav/ros_bridge/scan_converter.hpp"
 #include "sacnav/sim/scenario.hpp"
 
 namespace sacnav {
 namespace {
 
-// A write that fails at fsync used to leak the file descriptor (close() was skipped).
-TEST(FuzzRegression, PlaceholderKeepsTheProgramNonEmpty) {
-  EXPECT_THROW(parse_scenario("[", "x.yaml"), InputError);
+const std::string kRegressions = std::string(SACNAV_SOURCE_DIR) + "/fuzz/regressions/";
+
+// fuzz_scenario, timeout: a damaged scenario (a paper scene with two lines spliced in) made
+// yaml-cpp's event parser report empty documents without end; the node-count pass looped over
+// them until a million nodes. The file is refused (or read) at once now.
+TEST(FuzzRegression, MalformedYamlDoesNotMakeEndlessDocuments) {
+  const std::string text = read_text_file(kRegressions + "scenario_endless_documents.yaml");
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    parse_scenario(text, "endless.yaml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("nodes"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+  // The same in a config file.
+  EXPECT_NO_FATAL_FAILURE({
+    try {
+      config_from_yaml_text<EnvConfig>("a: 1\n---\n---\n...\n", "documents.yaml");
+    } catch (const InputError&) {
+    }
+  });
+}
+
+// fuzz_scan, abort: a lidar with several beams and angle_min_deg == angle_max_deg gave sectors
+// of zero width, and the ScanConverter's invariant aborted the program (the ROS node would have
+// died) instead of the promised InputError.
+TEST(FuzzRegression, LidarWithSeveralBeamsAndNoFieldOfViewIsAnInputError) {
+  LidarConfig lidar;
+  lidar.beams = 10;
+  lidar.angle_min_deg = -90.0;
+  lidar.angle_max_deg = -90.0;
+  EXPECT_THROW(SectorLayout::from_lidar(lidar), InputError);
+  lidar.angle_min_deg = 0.0;
+  lidar.angle_max_deg = std::numeric_limits<double>::denorm_min();  // the spacing underflows
+  EXPECT_THROW(SectorLayout::from_lidar(lidar), InputError);
+  lidar.beams = 1;  // one beam needs no spread
+  lidar.angle_min_deg = -90.0;
+  lidar.angle_max_deg = -90.0;
+  EXPECT_NO_THROW(SectorLayout::from_lidar(lidar));
 }
 
 }  // namespace

@@ -1,0 +1,9 @@
+fixed_episodes: 1
+sampled_episodes: 20
+seed: 1
+confidence: 0.94999999999999996
+bootstrap_resamples: 2000
+clearance_substeps: 4
+record_trajectories: true
+global_plan: none
+plan_lookahead: 1
