@@ -1,7 +1,7 @@
 # Targets of fuzz/ (included by fuzz.cmake): the libFuzzer harnesses (docs/RELIABILITY.md).
-# Built by the `fuzz` preset only: clang-14, ASan + UBSan, the libraries instrumented with -fsanitize=fuzzer-no-link, each harness linked with
-# -fsanitize=fuzzer. LibTorch-free: the harnesses use sacnav::core, sacnav::policy and
-# sacnav::replay.
+# Built by the `fuzz` preset only: clang-14, ASan + UBSan, the libraries instrumented with
+# -fsanitize=fuzzer-no-link, each harness linked with -fsanitize=fuzzer. LibTorch-free: the
+# harnesses use sacnav::core, sacnav::policy and sacnav::replay.
 set(SACNAV_FUZZ_HARNESSES scenario config policy replay scan)
 foreach(name ${SACNAV_FUZZ_HARNESSES})
   add_executable(fuzz_${name} ${CMAKE_CURRENT_LIST_DIR}/fuzz_${name}.cpp)

@@ -20,6 +20,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpng-dev
   python3 python3-matplotlib python3-numpy python3-yaml
+  # The fuzz preset (fuzz/, docs/RELIABILITY.md): clang-14 with libFuzzer and its sanitizer runtimes.
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
 )
 if [ "$want_torch" = 1 ]; then
   # libopenblas-dev must be named: without it torch falls back to the reference BLAS (35x slower).
