@@ -64,6 +64,15 @@ void run(ExperimentArgs& a, const CLI::App& cmd) {
   if (a.slurm && (cmd.count("--shard") || cmd.count("--task"))) {
     throw InputError("option --slurm: cannot be combined with --shard or --task");
   }
+  for (const char* option : {"--partition", "--time", "--cpus-per-task", "--mem", "--max-parallel",
+                             "--account", "--qos", "--sbatch"}) {
+    if (cmd.count(option) && !a.slurm) {
+      throw InputError(std::string("option ") + option + ": only with --slurm");
+    }
+  }
+  if (a.slurm_options.cpus_per_task < 0 || a.slurm_options.max_parallel < 0) {
+    throw InputError("options --cpus-per-task and --max-parallel: must be >= 0");
+  }
   if (cmd.count("--shard") && cmd.count("--task")) {
     throw InputError("options --shard and --task: give one of them");
   }

@@ -260,6 +260,8 @@ TEST(ExperimentGrid, BadInputExits2WithAMessage) {
       {"experiment " + config + " --out " + root + " --task -1", "--task"},
       {"experiment " + config + " --out " + config + "/below-a-file", "not writable"},
       {"experiment status " + root + "/nothing-here", "grid.json"},
+      {"experiment " + config + " --out " + root + " --partition short", "only with --slurm"},
+      {"experiment " + config + " --out " + root + " --shard 1/2 --task 0", "give one of them"},
   };
   for (const auto& c : cases) {
     const Result r = sacnav(c.args);
