@@ -15,10 +15,11 @@
 #include "apps/commands.hpp"
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/rng.hpp"
+#include "sacnav/rl/agents/sac_agent.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
-#include "sacnav/rl/replay_factory.hpp"
-#include "sacnav/rl/sac_agent.hpp"
-#include "sacnav/rl/trainer.hpp"
+#include "sacnav/rl/nn/learner_threads.hpp"
+#include "sacnav/rl/train/algorithms.hpp"
+#include "sacnav/rl/train/trainer.hpp"
 
 // The commit this program was built from, "-dirty" if its tree had uncommitted changes: defined
 // in build_info.cpp, which apps/CMakeLists.txt regenerates at every build.
@@ -169,14 +170,6 @@ struct TrainArgs {
   bool quiet{false};
 };
 
-/// Replay for each algorithm; prioritized replay and the experience pool register here.
-/// All three algorithms use the replay of src/rl/replay_factory.cpp (uniform sampling for sac),
-/// which also logs capacity, fill and the age of the oldest transition in episodes.csv.
-ReplayFactory replay_factory_for(const std::string& algo) {
-  (void)algo;
-  return make_experience_replay;
-}
-
 void run_train(TrainArgs& args, CLI::App& cmd) {
   TrainConfig config;
   std::string source = "command line";
@@ -212,8 +205,9 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
     if (cmd.count("--hidden")) config.sac.hidden = parse_hidden_sizes(args.hidden, "--hidden");
     if (args.out.empty()) throw InputError("option --out: required (the run folder)");
   }
-  resolve_replay_settings(config.replay, config.algo);  // "auto" -> the algorithm's preset
-  validate_train_config(config, source);
+  validate_train_config(config, source);  // every field, before any work starts
+  // "auto" -> the algorithm's preset (written resolved into config.yaml)
+  resolve_replay_settings(config.replay, config.algo, algorithm_has_entropy(config.algo));
 
   TrainOptions options;
   options.out_dir = args.out;
@@ -221,7 +215,6 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
   options.commit = sacnav_build_commit();
   options.version = SACNAV_VERSION;
   options.resume = !args.resume.empty();
-  options.replay_factory = replay_factory_for(config.algo);
   const long long total = config.episodes > 0 ? config.episodes : config.steps;
   auto bar = std::make_shared<ProgressBar>(config.algo + " " + config.env, total);
   if (!args.quiet) {
@@ -249,9 +242,11 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
 void add_train_command(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd =
-      app.add_subcommand("train", "Train SAC on a scenario (or Pendulum) into a run folder");
+      app.add_subcommand("train", "Train SAC or TD3 on a scenario (or Pendulum) into a run folder");
   TrainConfig& c = args->config;
-  cmd->add_option("--algo", c.algo, "sac | per-sac | ep-per-sac (unknown values: exit 2)")->capture_default_str();
+  std::string algos;
+  for (const std::string& a : algorithm_names()) algos += (algos.empty() ? "" : " | ") + a;
+  cmd->add_option("--algo", c.algo, algos + " (unknown values: exit 2)")->capture_default_str();
   cmd->add_option("--env", c.env, "nav (needs --scenario) | pendulum")->capture_default_str();
   cmd->add_option("--scenario", c.scenario, "scenario file, folder or comma-separated list (env nav)");
   cmd->add_option("--config", args->config_file, "YAML file with training settings (TrainConfig)");

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "sacnav/core/rng.hpp"
-#include "sacnav/rl/prioritized_replay.hpp"
-#include "sacnav/rl/replay_buffer.hpp"
-#include "sacnav/rl/sum_tree.hpp"
+#include "sacnav/rl/replay/prioritized_replay.hpp"
+#include "sacnav/rl/replay/replay_buffer.hpp"
+#include "sacnav/rl/replay/sum_tree.hpp"
 
 namespace sacnav {
 namespace {

@@ -2,7 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include "sacnav/core/rng.hpp"
-#include "sacnav/rl/sac_agent.hpp"
+#include "sacnav/rl/agents/sac_agent.hpp"
 
 namespace {
 

@@ -1,13 +1,26 @@
-# Learner layer. Torch-free targets (sacnav::policy, sacnav::replay) come from torch_free.cmake;
-# sacnav::rl, the SAC learner on LibTorch, is defined here. LibTorch stays PRIVATE: the public
-# headers in include/sacnav/rl are torch-free (pimpl).
+# Learner layer, in rooms with one-way dependencies (docs/ARCHITECTURE.md):
+#   replay/  experience storage and sampling (torch-free, sacnav::replay, replay.cmake)
+#   nn/      layers, forward/backward, Adam on LibTorch (shared by the agents)
+#   agents/  the Agent interface and the algorithms behind it (SAC)
+#   train/   the training loop's steps, training envs, checkpoint format, run log, registry
+# The policy loader (mlp_policy.cpp, sacnav::policy) is torch-free (torch_free.cmake). LibTorch
+# stays PRIVATE: the public headers in include/sacnav/rl are torch-free (pimpl).
 if(NOT TARGET sacnav_policy)
   include(${CMAKE_CURRENT_LIST_DIR}/torch_free.cmake)
 endif()
 
 add_library(sacnav_rl
-  sac_agent.cpp
-  trainer.cpp
+  nn/network.cpp
+  nn/learner_threads.cpp
+  agents/agent.cpp
+  agents/sac_agent.cpp
+  train/algorithms.cpp
+  train/train_config.cpp
+  train/training_env.cpp
+  train/checkpoint.cpp
+  train/run_log.cpp
+  train/evaluation.cpp
+  train/trainer.cpp
 )
 add_library(sacnav::rl ALIAS sacnav_rl)
 target_include_directories(sacnav_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

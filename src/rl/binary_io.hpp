@@ -97,4 +97,18 @@ class ByteReader {
   std::string source_;
 };
 
+/// FNV-1a 64 of `size` bytes (the standard offset basis unless another is given: files written
+/// before the fix used kFnvOffsetLegacy, a digit short).
+inline constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
+inline constexpr std::uint64_t kFnvOffsetLegacy = 1469598103934665603ULL;
+inline std::uint64_t fnv1a64(const char* data, std::size_t size,
+                             std::uint64_t offset = kFnvOffset) {
+  std::uint64_t h = offset;
+  for (std::size_t i = 0; i < size; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 }  // namespace sacnav::rl

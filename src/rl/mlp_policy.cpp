@@ -19,17 +19,8 @@ constexpr char kPolicyMagic[8] = {'S', 'A', 'C', 'N', 'A', 'V', 'P', '1'};
 
 // Version 1 files were written with a non-standard offset basis (a digit missing); version 2
 // uses FNV-1a 64 as specified.
-constexpr std::uint64_t kFnvOffsetV1 = 1469598103934665603ULL;
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
-
-std::uint64_t fnv1a(const char* data, std::size_t size, std::uint64_t offset = kFnvOffset) {
-  std::uint64_t h = offset;
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
+constexpr std::uint64_t kFnvOffsetV1 = rl::kFnvOffsetLegacy;
+using rl::fnv1a64;
 
 // y[0..out) = bias + sum_i x[i] W[i][0..out) with row stride `ld`. The axpy form keeps the inner
 // loop free of reductions, so it vectorizes without reassociating float additions; target_clones
@@ -121,7 +112,7 @@ void save_policy_file(const std::string& path, const PolicyFile& file) {
     w.bytes(file.actor.weight[l].data(), file.actor.weight[l].size() * sizeof(float));
     w.bytes(file.actor.bias[l].data(), file.actor.bias[l].size() * sizeof(float));
   }
-  w.pod<std::uint64_t>(fnv1a(out.data(), out.size()));
+  w.pod<std::uint64_t>(fnv1a64(out.data(), out.size()));
   write_file_atomic(path, std::string(out.begin(), out.end()));
 }
 
@@ -215,8 +206,8 @@ PolicyFile parse_policy_file(const std::string& bytes, const std::string& source
     throw InputError(source + ": policy file has " + std::to_string(r.remaining()) +
                      " bytes after the weights, expected 8 (truncated or corrupted)");
   }
-  const std::uint64_t offset = file.version >= 2 ? kFnvOffset : kFnvOffsetV1;
-  if (fnv1a(bytes.data(), bytes.size() - 8, offset) != stored) {
+  const std::uint64_t offset = file.version >= 2 ? rl::kFnvOffset : kFnvOffsetV1;
+  if (fnv1a64(bytes.data(), bytes.size() - 8, offset) != stored) {
     throw InputError(source + ": policy file checksum mismatch (corrupted)");
   }
   check_weights(file.actor, file.action_dim, source);

@@ -1,14 +1,14 @@
-# sacnav::replay — torch-free experience storage: uniform replay, sum tree, prioritized replay,
-# experience-pool controllers, the composite TD priority and the trainer's ExperienceReplay for
-# per-sac / ep-per-sac (replay_factory.cpp; uses only the torch-free trainer.hpp types).
+# sacnav::replay — the replay room (src/rl/replay), torch-free: uniform replay, sum tree,
+# prioritized replay, experience-pool controllers, the composite TD priority and the
+# ExperienceReplay interface with its implementation (knows no training config, no agent type).
 # Included from src/rl/CMakeLists.txt.
 add_library(sacnav_replay
-  ${CMAKE_CURRENT_LIST_DIR}/replay_buffer.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sum_tree.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/prioritized_replay.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/experience_pool.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/replay_settings.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/replay_factory.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/replay/replay_buffer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/replay/sum_tree.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/replay/prioritized_replay.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/replay/experience_pool.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/replay/replay_settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/replay/experience_replay.cpp
 )
 add_library(sacnav::replay ALIAS sacnav_replay)
 target_include_directories(sacnav_replay

@@ -34,7 +34,8 @@ TEST(LearnerCli, TrainPendulumWritesTheRunAndPrintsEvalJson) {
   const auto r = run("train " + kTiny + " --episodes 2 --out " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto eval = nlohmann::json::parse(r.out);
-  EXPECT_EQ(eval.at("episodes_trained"), 2);
+  EXPECT_EQ(eval.at("format"), "sacnav-eval-return-1");  // Pendulum: returns, not goals
+  EXPECT_EQ(eval.at("episodes").size(), 1u);
   for (const char* f : {"config.yaml", "meta.json", "episodes.csv", "policy.sacnav"}) {
     EXPECT_TRUE(exists(dir + "/" + f)) << f;
   }

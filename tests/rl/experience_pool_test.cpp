@@ -1,4 +1,4 @@
-#include "sacnav/rl/experience_pool.hpp"
+#include "sacnav/rl/replay/experience_pool.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "sacnav/core/error.hpp"
 #include "sacnav/core/rng.hpp"
-#include "sacnav/rl/prioritized_replay.hpp"
+#include "sacnav/rl/replay/prioritized_replay.hpp"
 
 namespace sacnav {
 namespace {

@@ -1,4 +1,4 @@
-#include "sacnav/rl/prioritized_replay.hpp"
+#include "sacnav/rl/replay/prioritized_replay.hpp"
 
 #include <gtest/gtest.h>
 

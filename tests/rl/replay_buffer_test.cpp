@@ -1,4 +1,4 @@
-#include "sacnav/rl/replay_buffer.hpp"
+#include "sacnav/rl/replay/replay_buffer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,11 @@
-#include "sacnav/rl/replay_factory.hpp"
+#include "sacnav/rl/replay/experience_replay.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "sacnav/core/error.hpp"
@@ -16,8 +18,36 @@ constexpr int kObs = 4;
 constexpr int kAct = 2;
 constexpr int kBatch = 32;
 
-TrainConfig small_config(const std::string& algo) {
-  TrainConfig config;
+// The fields of a run config the replay is built from (the registry's make_replay does the same
+// with a TrainConfig; the replay library knows no TrainConfig).
+struct ReplayTestConfig {
+  std::string algo;
+  std::int64_t buffer_capacity{0};
+  struct {
+    int batch_size{0};
+    double target_entropy_per_action{-1.0};
+  } sac;
+  ReplaySettings replay;
+};
+
+std::unique_ptr<ExperienceReplay> make_experience_replay(const ReplayTestConfig& config,
+                                                         const std::string& source, int obs_dim,
+                                                         int action_dim) {
+  ReplaySpec spec;
+  spec.obs_dim = obs_dim;
+  spec.action_dim = action_dim;
+  spec.batch_size = config.sac.batch_size;
+  spec.buffer_capacity = config.buffer_capacity;
+  spec.prioritized = replay_preset(config.algo) != ReplayPreset::kUniform;
+  spec.settings = config.replay;
+  resolve_replay_settings(spec.settings, config.algo);
+  validate_replay_settings(spec.settings, config.algo, config.sac.batch_size, source);
+  spec.target_entropy = config.sac.target_entropy_per_action * action_dim;
+  return sacnav::make_experience_replay(spec, source);
+}
+
+ReplayTestConfig small_config(const std::string& algo) {
+  ReplayTestConfig config;
   config.algo = algo;
   config.buffer_capacity = 3000;
   config.sac.batch_size = kBatch;
@@ -27,8 +57,12 @@ TrainConfig small_config(const std::string& algo) {
   return config;
 }
 
+struct FakeTerms {
+  std::vector<float> td_q1, td_q2, target, td_target, actor_term, log_prob;
+};
+
 // Per-sample terms with TD errors that depend on the row's reward (so priorities differ).
-void fake_terms(const Batch& batch, PerSampleTerms& terms) {
+void fake_terms(const Batch& batch, FakeTerms& terms) {
   for (auto* v : {&terms.td_q1, &terms.td_q2, &terms.target, &terms.td_target, &terms.actor_term,
                   &terms.log_prob}) {
     v->assign(std::size_t(batch.size), 0.0f);
@@ -52,7 +86,7 @@ struct Trace {
 void drive(ExperienceReplay& replay, Rng& rng, int first_episode, int episodes, Trace& trace,
            double entropy_start = 1.0) {
   Batch batch(kBatch, kObs, kAct);
-  PerSampleTerms terms;
+  FakeTerms terms;
   float obs[kObs] = {}, action[kAct] = {};
   for (int e = first_episode; e < first_episode + episodes; ++e) {
     for (int t = 0; t < 50; ++t) {
@@ -63,15 +97,16 @@ void drive(ExperienceReplay& replay, Rng& rng, int first_episode, int episodes, 
         replay.sample(batch, rng, double(e) / 40.0);
         trace.slots.insert(trace.slots.end(), batch.slot.begin(), batch.slot.end());
         fake_terms(batch, terms);
-        UpdateStats stats;
-        stats.entropy = entropy_start - 0.1 * e;  // exploration falls over the run
-        stats.alpha = 0.5;
-        replay.after_update(batch, terms, stats);
+        ReplayFeedback feedback;
+        feedback.terms = {terms.td_q1.data(), terms.td_q2.data(), terms.target.data(),
+                          terms.td_target.data(), terms.actor_term.data()};
+        feedback.count = batch.size;
+        feedback.entropy = entropy_start - 0.1 * e;  // exploration falls over the run
+        feedback.alpha = 0.5;
+        replay.after_update(batch, feedback);
       }
     }
-    EpisodeRecord record;
-    record.episode = e;
-    replay.end_episode(record);
+    replay.end_episode(e);
     std::map<std::string, double> row;
     for (const auto& [name, value] : replay.columns()) row[name] = value;
     trace.rows.push_back(row);
@@ -132,7 +167,7 @@ TEST(ReplayFactory, ExperiencePoolGrowsThenShrinksAndLogsTheOldestAge) {
 
 TEST(ReplayFactory, SaveLoadContinuesIdentically) {
   for (const char* algo : {"sac", "per-sac", "ep-per-sac"}) {
-    const TrainConfig config = small_config(algo);
+    const ReplayTestConfig config = small_config(algo);
     auto a = make_experience_replay(config, "test", kObs, kAct);
     Rng rng(3);
     Trace first;
@@ -161,7 +196,7 @@ TEST(ReplayFactory, SaveLoadContinuesIdentically) {
 }
 
 TEST(ReplayFactory, RejectsBadSettingsNamingTheSource) {
-  TrainConfig config = small_config("ep-per-sac");
+  ReplayTestConfig config = small_config("ep-per-sac");
   config.replay.pool.min_capacity = 10;  // below the batch
   try {
     make_experience_replay(config, "runs/x/config.yaml", kObs, kAct);
@@ -175,7 +210,7 @@ TEST(ReplayFactory, RejectsBadSettingsNamingTheSource) {
 }
 
 TEST(ReplayFactory, UniformActorBatchSamplesTheLiveBufferUniformly) {
-  TrainConfig config = small_config("per-sac");
+  ReplayTestConfig config = small_config("per-sac");
   config.replay.per.uniform_actor_batch = true;
   auto replay = make_experience_replay(config, "test", kObs, kAct);
   EXPECT_TRUE(replay->samples_actor_batch());
@@ -199,7 +234,7 @@ TEST(ReplayFactory, UniformActorBatchSamplesTheLiveBufferUniformly) {
 }
 
 TEST(ReplayFactory, UniformActorBatchRejectsSacAndTheCompositeActorTerm) {
-  TrainConfig config = small_config("sac");
+  ReplayTestConfig config = small_config("sac");
   config.replay.per.uniform_actor_batch = true;
   EXPECT_THROW(make_experience_replay(config, "x", kObs, kAct), InputError);
   config = small_config("ep-per-sac");  // composite with phi = 0.25

@@ -1,4 +1,4 @@
-#include "sacnav/rl/replay_settings.hpp"
+#include "sacnav/rl/replay/replay_settings.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "sacnav/rl/sac_agent.hpp"
+#include "sacnav/rl/agents/sac_agent.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "rl/sac_agent_testing.hpp"
+#include "rl/agents/sac_agent_testing.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 
 namespace sacnav {

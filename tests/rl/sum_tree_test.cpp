@@ -1,4 +1,4 @@
-#include "sacnav/rl/sum_tree.hpp"
+#include "sacnav/rl/replay/sum_tree.hpp"
 
 #include <gtest/gtest.h>
 

@@ -17,7 +17,6 @@
 #include <thread>
 
 #include "sacnav/rl/mlp_policy.hpp"
-#include "sacnav/rl/replay_factory.hpp"
 
 namespace sacnav {
 namespace {
@@ -108,6 +107,8 @@ TEST(Trainer, KeepsThePolicyOfTheBestPeriodicEvaluation) {
   ASSERT_EQ(train(tiny_pendulum(8), options_for(dir)), TrainStatus::kFinished);
   ASSERT_TRUE(exists(dir + "/policy_best.sacnav"));
   // The best row of evals.csv (highest success rate, then highest return; the first on ties).
+  // Columns: episode, total_steps, total_updates, episodes, success_rate, collision_rate,
+  // timeout_rate, spl, mean_steps, mean_return.
   std::ifstream csv(dir + "/evals.csv");
   std::string line;
   std::getline(csv, line);
@@ -118,10 +119,10 @@ TEST(Trainer, KeepsThePolicyOfTheBestPeriodicEvaluation) {
     std::string cell;
     std::vector<double> v;
     while (std::getline(fields, cell, ',')) v.push_back(std::stod(cell));
-    ASSERT_EQ(v.size(), 6u);
-    if (v[4] > best_success || (v[4] == best_success && v[3] > best_return)) {
+    ASSERT_EQ(v.size(), 10u);
+    if (v[4] > best_success || (v[4] == best_success && v[9] > best_return)) {
       best_success = v[4];
-      best_return = v[3];
+      best_return = v[9];
       best_episode = static_cast<int>(v[0]);
     }
   }
@@ -149,9 +150,7 @@ TEST(Trainer, UniformActorBatchTrainsAndResumesIdentically) {
   TrainConfig config = tiny_pendulum(6);
   config.algo = "per-sac";
   auto per_options = [](const std::string& dir, bool resume = false) {
-    TrainOptions o = options_for(dir, resume);
-    o.replay_factory = make_experience_replay;
-    return o;
+    return options_for(dir, resume);
   };
   const std::string plain = run_dir("per_plain");
   ASSERT_EQ(train(config, per_options(plain)), TrainStatus::kFinished);
@@ -246,8 +245,105 @@ TEST(Trainer, RejectsBadConfig) {
   c.env = "nav";
   EXPECT_THROW(validate_train_config(c, "x"), InputError);  // no scenario
   c = tiny_pendulum(2);
-  c.algo = "per-sac";
-  EXPECT_THROW(train(c, options_for(run_dir("no_per"))), InputError);  // no replay factory
+  c.algo = "no-such-algo";
+  try {
+    validate_train_config(c, "x");
+    ADD_FAILURE() << "unknown algo accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ep-per-sac"), std::string::npos) << e.what();
+  }
+  c = tiny_pendulum(2);
+  c.replay.per.alpha = -1.0;  // replay settings are validated up front too
+  EXPECT_THROW(validate_train_config(c, "x"), InputError);
+  c = tiny_pendulum(2);
+  c.eval_sampled = -1;
+  EXPECT_THROW(validate_train_config(c, "x"), InputError);
+}
+
+TEST(Trainer, ValidationWorldsMustUseValidationSeeds) {
+  TrainConfig c = tiny_pendulum(2);
+  c.env = "nav";
+  c.scenario = std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/obstacle_free.yaml";
+  c.eval_worlds.count = 20;
+  c.eval_worlds.generator.family = "clutter";
+  c.eval_worlds.seed_begin = 500000;
+  EXPECT_NO_THROW(validate_train_config(c, "x"));
+  for (std::int64_t bad : {std::int64_t{0}, std::int64_t{499999}, std::int64_t{899990},
+                           std::int64_t{900000}}) {
+    c.eval_worlds.seed_begin = bad;
+    try {
+      validate_train_config(c, "x");
+      ADD_FAILURE() << "seed_begin " << bad << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("eval_worlds.seed_begin"), std::string::npos);
+    }
+  }
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// A checkpoint without its wall-time field (offset 40: magic, fingerprint, three counters) and
+// its checksum, the only bytes that depend on the clock.
+std::string checkpoint_without_clock(const std::string& dir) {
+  std::string b = bytes_of(dir + "/checkpoint/state.bin");
+  if (b.size() < 56) return b;
+  std::fill(b.begin() + 40, b.begin() + 48, '\0');
+  b.resize(b.size() - 8);
+  return b;
+}
+
+TEST(Trainer, InterruptedAndResumedRunWritesTheSameCheckpointAndPolicyBytes) {
+  const std::string ref = run_dir("bytes_reference");
+  ASSERT_EQ(train(tiny_pendulum(6), options_for(ref)), TrainStatus::kFinished);
+  const std::string dir = run_dir("bytes_sigint");
+  TrainOptions o = options_for(dir);
+  o.on_episode = [](const TrainProgress& p) {
+    if (p.episodes_done == 3) raise(SIGINT);
+  };
+  ASSERT_EQ(train(tiny_pendulum(6), o), TrainStatus::kInterrupted);
+  ASSERT_EQ(train(load_run_config(dir), options_for(dir, true)), TrainStatus::kFinished);
+  const std::string a = checkpoint_without_clock(ref), b = checkpoint_without_clock(dir);
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "checkpoint bytes differ";
+  for (const char* f : {"policy.sacnav", "policy_best.sacnav"}) {
+    const std::string pa = bytes_of(ref + "/" + f);
+    ASSERT_FALSE(pa.empty()) << f;
+    EXPECT_TRUE(pa == bytes_of(dir + "/" + f)) << f;
+  }
+  EXPECT_EQ(bytes_of(ref + "/evals.csv"), bytes_of(dir + "/evals.csv"));
+}
+
+TEST(Trainer, NavRunEvaluatesTheExportedPolicyOnValidationWorlds) {
+  TrainConfig c = tiny_pendulum(2);
+  c.env = "nav";
+  c.scenario = std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/obstacle_free.yaml";
+  c.warmup_steps = 100;
+  c.eval_every = 1;
+  c.eval_episodes = 1;
+  c.eval_sampled = 1;
+  c.eval_worlds.count = 3;
+  c.eval_worlds.generator.family = "clutter";
+  c.eval_worlds.seed_begin = 500000;
+  const std::string dir = run_dir("nav_validation");
+  ASSERT_EQ(train(c, options_for(dir)), TrainStatus::kFinished);
+  // eval.json is the evaluator's (many worlds): 3 worlds x (1 fixed + 1 sampled) episodes.
+  const auto eval = nlohmann::json::parse(bytes_of(dir + "/eval.json"));
+  EXPECT_EQ(eval.at("format"), "sacnav-eval-worlds-1");
+  std::ifstream csv(dir + "/evals.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header,
+            "episode,total_steps,total_updates,episodes,success_rate,collision_rate,"
+            "timeout_rate,spl,mean_steps,mean_return");
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    ++rows;
+    EXPECT_EQ(row.substr(row.find(',', row.find(',', row.find(',') + 1) + 1) + 1, 2), "6,");
+  }
+  EXPECT_EQ(rows, 2);
 }
 
 }  // namespace

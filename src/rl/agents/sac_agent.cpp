@@ -1,6 +1,7 @@
-// SAC on ATen tensors with a hand-written backward (no autograd graph). See sac_agent.hpp for the
-// update's structure; docs/BENCHMARKS.md for why it is built this way.
-#include "sacnav/rl/sac_agent.hpp"
+// SAC on ATen tensors with a hand-written backward (no autograd graph), on the building blocks of
+// src/rl/nn. See sac_agent.hpp for the update's structure; docs/BENCHMARKS.md for why it is built
+// this way.
+#include "sacnav/rl/agents/sac_agent.hpp"
 
 #include <ATen/ATen.h>
 #include <ATen/Parallel.h>
@@ -13,10 +14,9 @@
 #include <sstream>
 
 #include "rl/binary_io.hpp"
-#include "rl/sac_agent_testing.hpp"
+#include "rl/nn/network.hpp"
+#include "rl/agents/sac_agent_testing.hpp"
 
-extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
-extern "C" int openblas_get_parallel() __attribute__((weak));
 
 namespace sacnav {
 
@@ -65,240 +65,23 @@ std::vector<int> parse_hidden_sizes(const std::string& text, const std::string& 
   return sizes;
 }
 
-void set_learner_threads(int threads) {
-  SACNAV_DEMAND(threads >= 1);
-  static bool interop_set = false;
-  if (!interop_set) {
-    try {
-      at::set_num_interop_threads(1);
-    } catch (const std::exception&) {
-      // Already started by an earlier parallel call: keep it.
-    }
-    interop_set = true;
-  }
-  // OpenBLAS built with pthreads keeps its own pool beside LibTorch's OpenMP pool; both spin
-  // between calls, so with N threads each they fight over the cores. Then the matrix products
-  // (nearly all the work) get the N threads and ATen's element-wise ops run on one. OpenBLAS
-  // built with OpenMP shares LibTorch's pool, so both get N.
-  const int blas_parallel = openblas_get_parallel != nullptr ? openblas_get_parallel() : -1;
-  at::set_num_threads(blas_parallel == 1 ? 1 : threads);
-  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(threads);
-}
-
-std::string learner_threading() {
-  const int blas_parallel = openblas_get_parallel != nullptr ? openblas_get_parallel() : -1;
-  const char* blas = blas_parallel == 0   ? "openblas-serial"
-                     : blas_parallel == 1 ? "openblas-pthreads"
-                     : blas_parallel == 2 ? "openblas-openmp"
-                                          : "not openblas";
-  return std::string(blas) + ", aten threads " + std::to_string(at::get_num_threads());
-}
-
-bool cuda_available() {
-  return at::hasCUDA();
-}
-
 namespace {
+
+using nn::Activations;
+using nn::append_backward_shapes;
+using nn::append_forward_shapes;
+using nn::backward;
+using nn::copy_to_host;
+using nn::forward;
+using nn::Layer;
+using nn::layer_sizes;
+using nn::NetStack;
+using nn::parse_device;
+using nn::read_tensor;
+using nn::write_tensor;
 
 constexpr double kTwoPiConst = 2.0 * 3.14159265358979323846;
 constexpr char kAgentMagic[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'T', '1'};
-
-at::Device parse_device(const std::string& device) {
-  if (device == "cpu") return at::Device(at::kCPU);
-  if (device == "cuda") {
-    if (!at::hasCUDA()) {
-      throw InputError("--device cuda: this LibTorch has no CUDA support or no GPU is visible");
-    }
-    return at::Device(at::kCUDA);
-  }
-  throw InputError("--device '" + device + "': expected cpu or cuda");
-}
-
-// Adam step (PyTorch's formulas: m = lerp(m, g, 1 - b1), v = b2 v + (1 - b2) g^2,
-// p -= lr / bc1 * m / (sqrt(v) / sqrt(bc2) + eps)) and optional Polyak averaging into `target`.
-// Plain loops vectorized for the running CPU (no -march flags exported).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void fused_adam_cpu(
-    float* __restrict p, const float* __restrict g, float* __restrict m, float* __restrict v,
-    std::int64_t n, float b1, float b2, float step, float inv_sqrt_bc2, float eps,
-    float* __restrict target, float tau) {
-  const float w1 = 1.0f - b1, w2 = 1.0f - b2;
-  for (std::int64_t i = 0; i < n; ++i) {
-    const float gi = g[i];
-    const float mi = m[i] + w1 * (gi - m[i]);
-    const float vi = b2 * v[i] + w2 * gi * gi;
-    m[i] = mi;
-    v[i] = vi;
-    p[i] -= step * mi / (std::sqrt(vi) * inv_sqrt_bc2 + eps);
-  }
-  if (target != nullptr) {
-    for (std::int64_t i = 0; i < n; ++i) target[i] += tau * (p[i] - target[i]);
-  }
-}
-
-/// One fully connected layer as views into a network's flat parameter and gradient buffers.
-/// Weights are stored [in][out] so the forward pass is addmm(bias, x, W).
-struct Layer {
-  int in{0}, out{0};
-  at::Tensor w, b, gw, gb;
-};
-
-/// A stack of K networks of equal shape whose parameters share one flat buffer (one Adam call,
-/// one Polyak call). K = 1 for the actor, 2 for the twin critics.
-struct NetStack {
-  std::vector<int> sizes;
-  int count{1};
-  std::int64_t per_net{0};
-  at::Tensor param, grad, adam_m, adam_v, scratch;
-  std::int64_t adam_step{0};
-  std::vector<std::vector<Layer>> nets;
-
-  NetStack(std::vector<int> layer_sizes, int stack, at::Device device)
-      : sizes(std::move(layer_sizes)), count(stack) {
-    for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-      per_net += static_cast<std::int64_t>(sizes[l]) * sizes[l + 1] + sizes[l + 1];
-    }
-    const auto opts = at::TensorOptions().dtype(at::kFloat).device(device);
-    param = at::zeros({per_net * count}, opts);
-    grad = at::zeros({per_net * count}, opts);
-    adam_m = at::zeros({per_net * count}, opts);
-    adam_v = at::zeros({per_net * count}, opts);
-    scratch = at::zeros({per_net * count}, opts);
-    nets.resize(count);
-    for (int k = 0; k < count; ++k) {
-      std::int64_t offset = per_net * k;
-      for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-        Layer layer;
-        layer.in = sizes[l];
-        layer.out = sizes[l + 1];
-        const std::int64_t nw = static_cast<std::int64_t>(layer.in) * layer.out;
-        layer.w = param.narrow(0, offset, nw).view({layer.in, layer.out});
-        layer.gw = grad.narrow(0, offset, nw).view({layer.in, layer.out});
-        offset += nw;
-        layer.b = param.narrow(0, offset, layer.out);
-        layer.gb = grad.narrow(0, offset, layer.out);
-        offset += layer.out;
-        nets[k].push_back(layer);
-      }
-    }
-  }
-  int layers() const { return static_cast<int>(sizes.size()) - 1; }
-
-  /// PyTorch's default nn.Linear init, U(-1/sqrt(in), 1/sqrt(in)) for weights and biases, from rng.
-  void initialize(Rng& rng) {
-    std::vector<float> host(static_cast<std::size_t>(per_net * count));
-    std::size_t i = 0;
-    for (int k = 0; k < count; ++k) {
-      for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-        const double bound = 1.0 / std::sqrt(static_cast<double>(sizes[l]));
-        const std::size_t n = static_cast<std::size_t>(sizes[l]) * sizes[l + 1] + sizes[l + 1];
-        for (std::size_t j = 0; j < n; ++j)
-          host[i++] = static_cast<float>(rng.uniform(-bound, bound));
-      }
-    }
-    param.copy_(at::from_blob(host.data(), {per_net * count}, at::kFloat));
-  }
-
-  /// Adam (Kingma & Ba; PyTorch's formulation) on the flat buffer; if `target` is given, the
-  /// Polyak update target += tau (param - target) follows in the same pass.
-  void adam(double lr, double eps, NetStack* target = nullptr, double tau = 0.0, double beta1 = 0.9,
-            double beta2 = 0.999) {
-    ++adam_step;
-    const double bc1 = 1.0 - std::pow(beta1, static_cast<double>(adam_step));
-    const double bc2 = 1.0 - std::pow(beta2, static_cast<double>(adam_step));
-    if (param.is_cpu()) {
-      // One fused pass over memory instead of ~18 (the optimizer is memory-bound).
-      fused_adam_cpu(param.data_ptr<float>(), grad.data_ptr<float>(), adam_m.data_ptr<float>(),
-                     adam_v.data_ptr<float>(), param.numel(), static_cast<float>(beta1),
-                     static_cast<float>(beta2), static_cast<float>(lr / bc1),
-                     static_cast<float>(1.0 / std::sqrt(bc2)), static_cast<float>(eps),
-                     target != nullptr ? target->param.data_ptr<float>() : nullptr,
-                     static_cast<float>(tau));
-      return;
-    }
-    adam_m.lerp_(grad, 1.0 - beta1);
-    adam_v.mul_(beta2).addcmul_(grad, grad, 1.0 - beta2);
-    at::sqrt_out(scratch, adam_v);
-    scratch.div_(std::sqrt(bc2)).add_(eps);
-    param.addcdiv_(adam_m, scratch, -lr / bc1);
-    if (target != nullptr) target->param.lerp_(param, tau);
-  }
-};
-
-/// Activations of one network for a fixed number of rows: h[0] input, h[l+1] output of layer l
-/// (after ReLU for hidden layers); d[l] the gradient with respect to h[l] (l >= 1).
-struct Activations {
-  std::vector<at::Tensor> h, d;
-  Activations() = default;
-  Activations(const std::vector<int>& sizes, std::int64_t rows, at::Device device) {
-    const auto opts = at::TensorOptions().dtype(at::kFloat).device(device);
-    for (int s : sizes) {
-      h.push_back(at::zeros({rows, s}, opts));
-      d.push_back(at::zeros({rows, s}, opts));
-    }
-  }
-};
-
-void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
-  const int layers = static_cast<int>(net.size());
-  for (int l = 0; l < layers; ++l) {
-    at::Tensor out = act.h[l + 1].narrow(0, 0, rows);
-    at::addmm_out(out, net[l].b, act.h[l].narrow(0, 0, rows), net[l].w);
-    if (l + 1 < layers) out.relu_();
-  }
-}
-
-/// Backward from the gradient already in act.d[L] (rows [in0, in1)): weight gradients from rows
-/// [w0, w1) only (a subset of [in0, in1)); input gradients of hidden layers over [in0, in1). The
-/// first layer's input gradient is not computed here.
-void backward(const std::vector<Layer>& net, Activations& act, std::int64_t w0, std::int64_t w1,
-              std::int64_t in0, std::int64_t in1) {
-  const int layers = static_cast<int>(net.size());
-  for (int l = layers - 1; l >= 0; --l) {
-    const at::Tensor dz = act.d[l + 1];
-    const at::Tensor dz_w = dz.narrow(0, w0, w1 - w0);
-    at::Tensor gw = net[l].gw;
-    at::Tensor gb = net[l].gb;
-    at::mm_out(gw, act.h[l].narrow(0, w0, w1 - w0).t(), dz_w);
-    at::sum_out(gb, dz_w, {0});
-    if (l > 0) {
-      at::Tensor dh = act.d[l].narrow(0, in0, in1 - in0);
-      at::mm_out(dh, dz.narrow(0, in0, in1 - in0), net[l].w.t());
-      at::threshold_backward_out(dh, dh, act.h[l].narrow(0, in0, in1 - in0), 0);
-    }
-  }
-}
-
-void append_forward_shapes(std::vector<std::array<int, 5>>& shapes, const std::vector<int>& sizes,
-                           int rows) {
-  for (std::size_t l = 0; l + 1 < sizes.size(); ++l)
-    shapes.push_back({rows, sizes[l], sizes[l + 1], 0, 0});
-}
-
-void append_backward_shapes(std::vector<std::array<int, 5>>& shapes, const std::vector<int>& sizes,
-                            int weight_rows, int input_rows) {
-  for (std::size_t l = sizes.size() - 1; l-- > 0;) {
-    shapes.push_back({sizes[l], weight_rows, sizes[l + 1], 1, 0});
-    if (l > 0) shapes.push_back({input_rows, sizes[l + 1], sizes[l], 0, 1});
-  }
-}
-
-void copy_to_host(const at::Tensor& t, std::vector<float>& out) {
-  at::Tensor c = t.to(at::kCPU).contiguous();
-  out.resize(static_cast<std::size_t>(c.numel()));
-  std::memcpy(out.data(), c.data_ptr<float>(), out.size() * sizeof(float));
-}
-
-void write_tensor(rl::ByteWriter& w, const at::Tensor& t) {
-  std::vector<float> host;
-  copy_to_host(t, host);
-  w.array(host);
-}
-
-void read_tensor(rl::ByteReader& r, at::Tensor& t, const char* what) {
-  std::vector<float> host;
-  r.array(host, t.numel(), what);
-  t.copy_(at::from_blob(host.data(), {t.numel()}, at::kFloat));
-}
 
 }  // namespace
 
@@ -368,13 +151,6 @@ struct SacAgent::Impl {
                     &terms.log_prob}) {
       v->assign(static_cast<std::size_t>(b), 0.0f);
     }
-  }
-
-  static std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out) {
-    std::vector<int> s{in};
-    s.insert(s.end(), hidden.begin(), hidden.end());
-    s.push_back(out);
-    return s;
   }
 
   // Copies the host staging tensor into the device input (no-op on CPU, where they are the same).
@@ -616,6 +392,11 @@ SacAgent::SacAgent(int obs_dim, int action_dim, const SacConfig& config, Rng& rn
 
 SacAgent::~SacAgent() = default;
 
+std::unique_ptr<Agent> make_sac_agent(int obs_dim, int action_dim, const SacConfig& config,
+                                      Rng& rng, const std::string& device) {
+  return std::make_unique<SacAgent>(obs_dim, action_dim, config, rng, device);
+}
+
 UpdateStats SacAgent::update(const Batch& batch, Rng& rng) {
   c10::InferenceMode guard;
   return impl_->update(batch, batch, rng);
@@ -768,6 +549,9 @@ int SacAgent::obs_dim() const {
 int SacAgent::action_dim() const {
   return impl_->action_dim;
 }
+int SacAgent::batch_size() const {
+  return impl_->batch;
+}
 const SacConfig& SacAgent::config() const {
   return impl_->config;
 }
@@ -786,49 +570,6 @@ std::vector<std::array<int, 5>> SacAgent::update_gemm_shapes() const {
   }
   append_backward_shapes(shapes, m.actor.sizes, B, B);
   return shapes;
-}
-
-double SacAgent::update_flops() const {
-  double flops = 0.0;
-  for (const auto& s : update_gemm_shapes()) flops += 2.0 * s[0] * s[1] * s[2];
-  return flops;
-}
-
-double time_gemm_shapes(const std::vector<std::array<int, 5>>& shapes, int repeats,
-                        const std::string& device, double* cpu_seconds) {
-  c10::InferenceMode guard;
-  const at::Device dev = parse_device(device);
-  const auto opts = at::TensorOptions().dtype(at::kFloat).device(dev);
-  struct Product {
-    at::Tensor a, b, c;
-  };
-  std::vector<Product> products;
-  for (const auto& s : shapes) {
-    Product p;
-    p.a = s[3] ? at::randn({s[1], s[0]}, opts).t() : at::randn({s[0], s[1]}, opts);
-    p.b = s[4] ? at::randn({s[2], s[1]}, opts).t() : at::randn({s[1], s[2]}, opts);
-    p.c = at::zeros({s[0], s[2]}, opts);
-    products.push_back(p);
-  }
-  // Each product is repeated on its own matrices (hot in cache): the best case for that shape.
-  auto cpu_now = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-  };
-  double total = 0.0, cpu_total = 0.0;
-  for (auto& p : products) {
-    at::mm_out(p.c, p.a, p.b);
-    if (!dev.is_cpu()) p.c.sum().item<float>();
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = cpu_now();
-    for (int r = 0; r < repeats; ++r) at::mm_out(p.c, p.a, p.b);
-    if (!dev.is_cpu()) p.c.sum().item<float>();
-    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    cpu_total += cpu_now() - c0;
-  }
-  if (cpu_seconds != nullptr) *cpu_seconds = cpu_total / repeats;
-  return total / repeats;
 }
 
 }  // namespace sacnav

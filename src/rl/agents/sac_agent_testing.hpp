@@ -2,7 +2,7 @@
 // White-box access to SacAgent for unit tests (gradient checks, target updates). Not installed.
 #include <vector>
 
-#include "sacnav/rl/sac_agent.hpp"
+#include "sacnav/rl/agents/sac_agent.hpp"
 
 namespace sacnav {
 

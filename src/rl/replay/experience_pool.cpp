@@ -1,4 +1,4 @@
-#include "sacnav/rl/experience_pool.hpp"
+#include "sacnav/rl/replay/experience_pool.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sacnav/rl/replay_factory.hpp"
+#include "sacnav/rl/replay/experience_replay.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 
 #include "rl/binary_io.hpp"
 #include "sacnav/core/error.hpp"
-#include "sacnav/rl/experience_pool.hpp"
-#include "sacnav/rl/prioritized_replay.hpp"
-#include "sacnav/rl/replay_settings.hpp"
+#include "sacnav/rl/replay/experience_pool.hpp"
+#include "sacnav/rl/replay/prioritized_replay.hpp"
+#include "sacnav/rl/replay/replay_settings.hpp"
 
 namespace sacnav {
 
@@ -31,11 +31,12 @@ struct Window {
 
 class PoolReplay final : public ExperienceReplay {
  public:
-  PoolReplay(const TrainConfig& config, const std::string& source, int obs_dim, int action_dim)
-      : settings_(resolved(config, source)),
-        prioritized_(config.algo != "sac"),
-        buffer_(obs_dim, action_dim, buffer_size(settings_, config)),
-        target_entropy_(config.sac.target_entropy_per_action * action_dim) {
+  PoolReplay(const ReplaySpec& spec, const std::string& source)
+      : settings_(spec.settings),
+        prioritized_(spec.prioritized),
+        buffer_(spec.obs_dim, spec.action_dim,
+                settings_.pool.rule == "fixed" ? spec.buffer_capacity : settings_.pool.max_capacity),
+        target_entropy_(spec.target_entropy) {
     if (prioritized_) per_ = std::make_unique<PrioritizedReplay>(buffer_, settings_.per);
     PoolConfig pool = settings_.pool;
     if (pool.rule == "fixed") {
@@ -45,7 +46,7 @@ class PoolReplay final : public ExperienceReplay {
     pool_ = make_pool_controller(pool, source);
     set_capacity(pool_->initial_capacity());
     episode_of_slot_.assign(static_cast<std::size_t>(buffer_.max_capacity()), 0);
-    delta_.assign(static_cast<std::size_t>(config.sac.batch_size), 0.0f);
+    delta_.assign(static_cast<std::size_t>(spec.batch_size), 0.0f);
     td_needs_target_ = sacnav::needs_target_q_on_batch(settings_.td_priority);
   }
 
@@ -69,38 +70,31 @@ class PoolReplay final : public ExperienceReplay {
     }
   }
 
-  void after_update(const Batch& batch, const PerSampleTerms& terms,
-                    const UpdateStats& stats) override {
+  void after_update(const Batch& batch, const ReplayFeedback& feedback) override {
     const int n = batch.size;
     SACNAV_DEMAND(static_cast<std::size_t>(n) <= delta_.size());
-    SACNAV_DEMAND(terms.td_q1.size() >= static_cast<std::size_t>(n));
-    TdTerms t;
-    t.td_q1 = terms.td_q1.data();
-    t.td_q2 = terms.td_q2.data();
-    t.target = terms.target.data();
-    t.td_target = terms.td_target.data();
-    t.actor_term = terms.actor_term.data();
-    td_priority(t, n, settings_.td_priority, delta_.data());
+    SACNAV_DEMAND(feedback.count >= n);
+    td_priority(feedback.terms, n, settings_.td_priority, delta_.data());
     if (prioritized_) stale_in_episode_ += per_->update_priorities(batch, delta_.data());
     double sum = 0.0;
     for (int i = 0; i < n; ++i) sum += delta_[static_cast<std::size_t>(i)];
     const double mean = n > 0 ? sum / n : 0.0;
     for (Window* w : {&pool_window_, &episode_window_}) {
       w->delta += mean;
-      w->entropy += stats.entropy;
-      w->alpha += stats.alpha;
+      w->entropy += feedback.entropy;
+      w->alpha += feedback.alpha;
       ++w->updates;
     }
   }
 
-  void end_episode(const EpisodeRecord& record) override {
-    episodes_ended_ = record.episode;
+  void end_episode(int episode) override {
+    episodes_ended_ = episode;
     const std::int64_t oldest = buffer_.oldest_slot();
     columns_.capacity = double(buffer_.capacity());
     columns_.fill = double(buffer_.size()) / double(buffer_.capacity());
     if (buffer_.size() > 0) {
       columns_.oldest_age_episodes =
-          double(record.episode - episode_of_slot_[static_cast<std::size_t>(oldest)]);
+          double(episode - episode_of_slot_[static_cast<std::size_t>(oldest)]);
       columns_.oldest_age_steps = double(buffer_.total_added() - 1 - buffer_.stamp(oldest));
     } else {
       columns_.oldest_age_episodes = columns_.oldest_age_steps = 0.0;
@@ -208,16 +202,6 @@ class PoolReplay final : public ExperienceReplay {
     double per_beta{0.0}, mean_priority_delta{kNaN}, stale_updates{0.0};
   };
 
-  static ReplaySettings resolved(const TrainConfig& config, const std::string& source) {
-    ReplaySettings s = config.replay;
-    resolve_replay_settings(s, config.algo);
-    validate_replay_settings(s, config.algo, config.sac.batch_size, source);
-    return s;
-  }
-  static std::int64_t buffer_size(const ReplaySettings& s, const TrainConfig& config) {
-    return s.pool.rule == "fixed" ? config.buffer_capacity : s.pool.max_capacity;
-  }
-
   void set_capacity(std::int64_t capacity) {
     if (prioritized_) {
       per_->set_capacity(capacity);
@@ -259,12 +243,39 @@ class PoolReplay final : public ExperienceReplay {
   Columns columns_;
 };
 
+
+class UniformReplay final : public ExperienceReplay {
+ public:
+  UniformReplay(int obs_dim, int action_dim, std::int64_t capacity)
+      : buffer_(obs_dim, action_dim, capacity) {}
+  void add(const float* obs, const float* action, float reward, const float* next_obs,
+           bool terminal) override {
+    buffer_.add(obs, action, reward, next_obs, terminal);
+  }
+  std::int64_t size() const override { return buffer_.size(); }
+  void sample(Batch& batch, Rng& rng, double) override {
+    buffer_.sample_uniform(batch, rng);
+    std::fill(batch.weight.begin(), batch.weight.end(), 1.0f);
+  }
+  void save(std::vector<char>& out) const override { buffer_.save(out); }
+  void load(const char* data, std::size_t length, const std::string& source) override {
+    buffer_.load(data, length, source);
+  }
+
+ private:
+  ReplayBuffer buffer_;
+};
+
 }  // namespace
 
-std::unique_ptr<ExperienceReplay> make_experience_replay(const TrainConfig& config,
-                                                         const std::string& config_source,
-                                                         int obs_dim, int action_dim) {
-  return std::make_unique<PoolReplay>(config, config_source, obs_dim, action_dim);
+std::unique_ptr<ExperienceReplay> make_uniform_replay(int obs_dim, int action_dim,
+                                                      std::int64_t capacity) {
+  return std::make_unique<UniformReplay>(obs_dim, action_dim, capacity);
+}
+
+std::unique_ptr<ExperienceReplay> make_experience_replay(const ReplaySpec& spec,
+                                                         const std::string& source) {
+  return std::make_unique<PoolReplay>(spec, source);
 }
 
 }  // namespace sacnav

@@ -1,11 +1,11 @@
-#include "sacnav/rl/replay_buffer.hpp"
+#include "sacnav/rl/replay/replay_buffer.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <limits>
 #include <type_traits>
 
-#include "rl/replay_memory.hpp"
+#include "rl/replay/replay_memory.hpp"
 #include "sacnav/core/error.hpp"
 
 namespace sacnav {

@@ -1,4 +1,4 @@
-#include "sacnav/rl/replay_settings.hpp"
+#include "sacnav/rl/replay/replay_settings.hpp"
 
 #include <string>
 
@@ -6,14 +6,22 @@
 
 namespace sacnav {
 
-void resolve_replay_settings(ReplaySettings& s, const std::string& algo) {
-  if (s.td_priority.mode == "auto")
-    s.td_priority.mode = algo == "ep-per-sac" ? "composite" : "critic";
-  if (s.pool.rule == "auto") s.pool.rule = algo == "ep-per-sac" ? "exploration" : "fixed";
+ReplayPreset replay_preset(const std::string& algo) {
+  if (algo.rfind("ep-per-", 0) == 0) return ReplayPreset::kExperiencePool;
+  if (algo.rfind("per-", 0) == 0) return ReplayPreset::kPrioritized;
+  return ReplayPreset::kUniform;
+}
+
+void resolve_replay_settings(ReplaySettings& s, const std::string& algo, bool policy_has_entropy) {
+  const bool pool = replay_preset(algo) == ReplayPreset::kExperiencePool;
+  if (s.td_priority.mode == "auto") s.td_priority.mode = pool ? "composite" : "critic";
+  if (s.pool.rule == "auto") {
+    s.pool.rule = !pool ? "fixed" : policy_has_entropy ? "exploration" : "td";
+  }
 }
 
 void validate_replay_settings(const ReplaySettings& s, const std::string& algo, int batch_size,
-                              const std::string& source) {
+                              const std::string& source, bool policy_has_entropy) {
   validate_per_config(s.per, source);
   validate_td_priority_config(s.td_priority, source);
   validate_pool_config(s.pool, source);
@@ -21,10 +29,15 @@ void validate_replay_settings(const ReplaySettings& s, const std::string& algo, 
     throw InputError(source + ": key 'replay.pool.min_capacity': expected >= the batch size " +
                      std::to_string(batch_size) + ", got " + std::to_string(s.pool.min_capacity));
   }
-  if (s.per.uniform_actor_batch && algo == "sac") {
+  if (s.per.uniform_actor_batch && replay_preset(algo) == ReplayPreset::kUniform) {
     throw InputError(source +
                      ": key 'replay.per.uniform_actor_batch': true needs prioritized replay "
-                     "(algo per-sac or ep-per-sac); algo sac samples uniformly already");
+                     "(algo per-" + algo + " or ep-per-" + algo + "); algo " + algo +
+                     " samples uniformly already");
+  }
+  if (!policy_has_entropy && s.pool.rule == "exploration") {
+    throw InputError(source + ": key 'replay.pool.rule': exploration reads the policy entropy or temperature, "
+                     "which algo " + algo + " does not have (deterministic policy): use td or fixed");
   }
   if (s.per.uniform_actor_batch && s.td_priority.mode == "composite" && s.td_priority.phi > 0.0) {
     throw InputError(source +

@@ -1,10 +1,10 @@
-#include "sacnav/rl/sum_tree.hpp"
+#include "sacnav/rl/replay/sum_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "rl/replay_memory.hpp"
+#include "rl/replay/replay_memory.hpp"
 #include "sacnav/core/error.hpp"
 
 namespace sacnav {

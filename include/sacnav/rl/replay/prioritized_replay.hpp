@@ -14,8 +14,8 @@
 
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/rng.hpp"
-#include "sacnav/rl/replay_buffer.hpp"
-#include "sacnav/rl/sum_tree.hpp"
+#include "sacnav/rl/replay/replay_buffer.hpp"
+#include "sacnav/rl/replay/sum_tree.hpp"
 
 namespace sacnav {
 

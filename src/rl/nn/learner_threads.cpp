@@ -1,0 +1,89 @@
+// Learner threads and the sgemm reference timing (see learner_threads.hpp).
+#include "sacnav/rl/nn/learner_threads.hpp"
+
+#include <ATen/ATen.h>
+#include <ATen/Parallel.h>
+#include <c10/core/InferenceMode.h>
+
+#include <chrono>
+#include <ctime>
+
+#include "rl/nn/network.hpp"
+#include "sacnav/core/error.hpp"
+
+extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
+extern "C" int openblas_get_parallel() __attribute__((weak));
+
+namespace sacnav {
+
+void set_learner_threads(int threads) {
+  SACNAV_DEMAND(threads >= 1);
+  static bool interop_set = false;
+  if (!interop_set) {
+    try {
+      at::set_num_interop_threads(1);
+    } catch (const std::exception&) {
+      // Already started by an earlier parallel call: keep it.
+    }
+    interop_set = true;
+  }
+  // OpenBLAS built with pthreads keeps its own pool beside LibTorch's OpenMP pool; both spin
+  // between calls, so with N threads each they fight over the cores. Then the matrix products
+  // (nearly all the work) get the N threads and ATen's element-wise ops run on one. OpenBLAS
+  // built with OpenMP shares LibTorch's pool, so both get N.
+  const int blas_parallel = openblas_get_parallel != nullptr ? openblas_get_parallel() : -1;
+  at::set_num_threads(blas_parallel == 1 ? 1 : threads);
+  if (openblas_set_num_threads != nullptr) openblas_set_num_threads(threads);
+}
+
+std::string learner_threading() {
+  const int blas_parallel = openblas_get_parallel != nullptr ? openblas_get_parallel() : -1;
+  const char* blas = blas_parallel == 0   ? "openblas-serial"
+                     : blas_parallel == 1 ? "openblas-pthreads"
+                     : blas_parallel == 2 ? "openblas-openmp"
+                                          : "not openblas";
+  return std::string(blas) + ", aten threads " + std::to_string(at::get_num_threads());
+}
+
+bool cuda_available() {
+  return at::hasCUDA();
+}
+
+double time_gemm_shapes(const std::vector<std::array<int, 5>>& shapes, int repeats,
+                        const std::string& device, double* cpu_seconds) {
+  c10::InferenceMode guard;
+  const at::Device dev = nn::parse_device(device);
+  const auto opts = at::TensorOptions().dtype(at::kFloat).device(dev);
+  struct Product {
+    at::Tensor a, b, c;
+  };
+  std::vector<Product> products;
+  for (const auto& s : shapes) {
+    Product p;
+    p.a = s[3] ? at::randn({s[1], s[0]}, opts).t() : at::randn({s[0], s[1]}, opts);
+    p.b = s[4] ? at::randn({s[2], s[1]}, opts).t() : at::randn({s[1], s[2]}, opts);
+    p.c = at::zeros({s[0], s[2]}, opts);
+    products.push_back(p);
+  }
+  // Each product is repeated on its own matrices (hot in cache): the best case for that shape.
+  auto cpu_now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  };
+  double total = 0.0, cpu_total = 0.0;
+  for (auto& p : products) {
+    at::mm_out(p.c, p.a, p.b);
+    if (!dev.is_cpu()) p.c.sum().item<float>();
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_now();
+    for (int r = 0; r < repeats; ++r) at::mm_out(p.c, p.a, p.b);
+    if (!dev.is_cpu()) p.c.sum().item<float>();
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu_total += cpu_now() - c0;
+  }
+  if (cpu_seconds != nullptr) *cpu_seconds = cpu_total / repeats;
+  return total / repeats;
+}
+
+}  // namespace sacnav
