@@ -13,6 +13,7 @@ Stops the daemons by their PIDs and removes its folders, also on failure or SIGT
 
 Usage: slurm_cluster_test.py SACNAV_PROGRAM
 """
+import ctypes
 import os
 import shutil
 import signal
@@ -72,9 +73,16 @@ def run(args, check=True, **kwargs):
     return result
 
 
+def die_with_parent():
+    """In the daemon before exec: SIGTERM when this test dies, even by SIGKILL (a CTest timeout)."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    libc.prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+
+
 def start(name, args):
     out = open(os.path.join(tmp, name + ".out"), "w")
-    p = subprocess.Popen(args, env=env(), stdout=out, stderr=subprocess.STDOUT)
+    p = subprocess.Popen(args, env=env(), stdout=out, stderr=subprocess.STDOUT,
+                         preexec_fn=die_with_parent)
     daemons.append((name, p))
     return p
 
