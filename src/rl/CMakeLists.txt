@@ -14,6 +14,7 @@ add_library(sacnav_rl
   nn/learner_threads.cpp
   agents/agent.cpp
   agents/sac_agent.cpp
+  agents/td3_agent.cpp
   train/algorithms.cpp
   train/train_config.cpp
   train/training_env.cpp

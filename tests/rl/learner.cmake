@@ -15,3 +15,8 @@ if(TARGET sacnav_rl)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/trainer_test.cpp
     LIBS sacnav::rl)
 endif()
+if(TARGET sacnav_rl)
+  sacnav_add_test(td3_agent_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/td3_agent_test.cpp
+    LIBS sacnav::rl)
+endif()

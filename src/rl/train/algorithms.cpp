@@ -24,6 +24,11 @@ const std::vector<AgentEntry>& agents() {
        [](const TrainConfig& c, int obs, int act, const SacConfig& sac, Rng& rng) {
          return make_sac_agent(obs, act, sac, rng, c.device);
        }},
+      {"td3", false,
+       [](const TrainConfig& c, const std::string& source) { validate_td3_config(c.td3, source); },
+       [](const TrainConfig& c, int obs, int act, const SacConfig& sac, Rng& rng) {
+         return make_td3_agent(obs, act, sac, c.td3, rng, c.device);
+       }},
   };
   return entries;
 }

@@ -56,15 +56,41 @@ void validate_sac_config(const SacConfig& config, const std::string& source);
 /// Parses "512,512,512" into layer sizes; throws InputError naming `what` on bad input.
 std::vector<int> parse_hidden_sizes(const std::string& text, const std::string& what);
 
+/// TD3 (Fujimoto et al. 2018): target policy smoothing, delayed actor updates, exploration noise.
+/// Network, learning rates, gamma, tau and batch size come from SacConfig. Defaults: the paper's.
+struct Td3Config {
+  double policy_noise{0.2};       ///< std of the target policy smoothing noise (action units)
+  double noise_clip{0.5};         ///< the smoothing noise is clipped to [-noise_clip, noise_clip]
+  int policy_delay{2};            ///< critic updates per actor and target update
+  double exploration_noise{0.1};  ///< std of the Gaussian noise on collected actions
+
+  void visit(FieldVisitor& v) {
+    v.field("policy_noise", policy_noise, "action units (actions in [-1, 1])");
+    v.field("noise_clip", noise_clip, "action units");
+    v.field("policy_delay", policy_delay, "critic updates per actor update");
+    v.field("exploration_noise", exploration_noise, "action units");
+  }
+};
+/// Throws InputError naming `source` for out-of-range values.
+void validate_td3_config(const Td3Config& config, const std::string& source);
+
 /// The agent sections of a run's config.yaml, in order.
 struct AgentSections {
   SacConfig sac;  ///< every agent's network and optimizer; SAC's temperature
+  Td3Config td3;  ///< TD3's noise and delay (algo td3, per-td3, ep-per-td3)
 
-  void visit_agents(FieldVisitor& v) { v.section("sac", sac); }
+  void visit_agents(FieldVisitor& v) {
+    v.section("sac", sac);
+    v.section("td3", td3);
+  }
 };
 
 /// SAC (sacnav/rl/agents/sac_agent.hpp) behind the Agent interface.
 std::unique_ptr<Agent> make_sac_agent(int obs_dim, int action_dim, const SacConfig& config,
                                       Rng& rng, const std::string& device);
+/// TD3 (src/rl/agents/td3_agent.cpp) behind the Agent interface; the exported actor's last layer
+/// has 2 * action_dim outputs (the actor's output as mean, zero log std).
+std::unique_ptr<Agent> make_td3_agent(int obs_dim, int action_dim, const SacConfig& config,
+                                      const Td3Config& td3, Rng& rng, const std::string& device);
 
 }  // namespace sacnav
