@@ -41,6 +41,8 @@ struct EvalArgs {
   CLI::Option* episodes_option{nullptr};
   CLI::Option* sampled_option{nullptr};
   CLI::Option* seed_option{nullptr};
+  CLI::Option* plan_option{nullptr};
+  CLI::Option* lookahead_option{nullptr};
   CLI::Option* max_steps_option{nullptr};
 };
 
@@ -167,6 +169,8 @@ ResolvedConfigs resolve_configs(const EvalArgs& args) {
   if (args.sampled_option->count() > 0) c.eval.sampled_episodes = args.eval.sampled_episodes;
   if (args.seed_option->count() > 0) c.eval.seed = args.eval.seed;
   if (args.no_trajectories) c.eval.record_trajectories = false;
+  if (args.plan_option->count() > 0) c.eval.global_plan = args.eval.global_plan;
+  if (args.lookahead_option->count() > 0) c.eval.plan_lookahead = args.eval.plan_lookahead;
   validate_eval_config(c.eval, args.eval_config.empty() ? "command line" : args.eval_config);
   if (!args.env_config.empty()) {
     c.env = config_from_yaml_file<EnvConfig>(args.env_config);
@@ -310,6 +314,16 @@ void add_eval_commands(CLI::App& app) {
           ->capture_default_str();
   args->max_steps_option =
       eval->add_option("--max-steps", args->max_steps, "Episode step limit (0 = the scenario's)")
+          ->capture_default_str();
+  args->plan_option =
+      eval->add_option("--global-plan", args->eval.global_plan,
+                       "none, or shortest: drive toward a sub-goal on the world's exact shortest "
+                       "path (a global planner's plan)")
+          ->check(CLI::IsMember({"none", "shortest"}))
+          ->capture_default_str();
+  args->lookahead_option =
+      eval->add_option("--plan-lookahead", args->eval.plan_lookahead,
+                       "metres along the plan from the robot's projection to the sub-goal")
           ->capture_default_str();
   eval->add_option("--eval-config", args->eval_config,
                    "YAML with evaluator settings (fixed_episodes, sampled_episodes, seed, "

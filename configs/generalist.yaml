@@ -17,7 +17,7 @@ checkpoint_every: 50
 threads: 1
 sac:
   hidden: [256, 256]
-  batch_size: 256
+  batch_size: 128
 nav:
   reward: {preset: geodesic, goal_reward: 100, collision_reward: -100, progress_gain: 10, step_cost: 0.02, geodesic_cell: 0.025}
   start_goal: sampled

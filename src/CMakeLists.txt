@@ -7,6 +7,7 @@ add_library(sacnav_core
   env/nav_env.cpp
   env/observation.cpp
   env/scenario_paths.cpp
+  env/plan_follower.cpp
   env/distance_field.cpp
 )
 add_library(sacnav::core ALIAS sacnav_core)

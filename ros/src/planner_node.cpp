@@ -1,5 +1,6 @@
 // sacnav_planner: a trained policy (or a classical planner) as a ROS 1 local planner.
-// Subscribes scan, odom and move_base_simple/goal; publishes cmd_vel on a timer at the control
+// Subscribes scan, odom, move_base_simple/goal and (optionally) plan, a nav_msgs/Path from any
+// global planner whose sub-goal the policy follows; publishes cmd_vel on a timer at the control
 // rate, a status line, the travelled path and the sector readings. The decisions (freshness,
 // goal, NaN, limits) are made by the ROS-free sacnav::ControlCore; this file only moves messages.
 #include <geometry_msgs/PoseStamped.h>
@@ -21,6 +22,8 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "ros_params.hpp"
 #include "sacnav/core/error.hpp"
@@ -103,6 +106,7 @@ class PlannerNode {
     odom_sub_ = handle.subscribe(config.odom_topic, 1, &PlannerNode::on_odom, this,
                                  ros::TransportHints().tcpNoDelay());
     goal_sub_ = handle.subscribe(config.goal_topic, 1, &PlannerNode::on_goal, this);
+    plan_sub_ = handle.subscribe(config.plan_topic, 1, &PlannerNode::on_plan, this);
     preallocate();
     control_timer_ = handle.createTimer(ros::Duration(1.0 / config.control_rate),
                                         &PlannerNode::on_control, this);
@@ -228,6 +232,43 @@ class PlannerNode {
     ROS_INFO("sacnav_planner: new goal (%.3f, %.3f) in '%s'", x, y, config_.odom_frame.c_str());
   }
 
+  // A global plan: every pose into the odometry frame with the latest transform of the path's
+  // frame (a plan is a set of places), then the core follows it; an empty path clears the plan.
+  void on_plan(const nav_msgs::Path::ConstPtr& msg) {
+    std::vector<Vec2> points;
+    points.reserve(msg->poses.size());
+    for (const geometry_msgs::PoseStamped& pose : msg->poses) {
+      geometry_msgs::PoseStamped in_odom = pose;
+      const std::string& frame =
+          pose.header.frame_id.empty() ? msg->header.frame_id : pose.header.frame_id;
+      if (!frame.empty() && frame != config_.odom_frame) {
+        try {
+          geometry_msgs::PoseStamped latest = pose;
+          latest.header.frame_id = frame;
+          latest.header.stamp = ros::Time(0);
+          tf_buffer_.transform(latest, in_odom, config_.odom_frame,
+                               ros::Duration(config_.transform_timeout));
+        } catch (const tf2::TransformException& e) {
+          ROS_ERROR("sacnav_planner: plan ignored, no transform %s <- %s: %s",
+                    config_.odom_frame.c_str(), frame.c_str(), e.what());
+          return;
+        }
+      }
+      points.push_back({in_odom.pose.position.x, in_odom.pose.position.y});
+    }
+    try {
+      core_.set_plan(points);
+    } catch (const InputError& e) {
+      ROS_ERROR("sacnav_planner: plan ignored: %s", e.what());
+      return;
+    }
+    if (!points.empty()) {
+      markers_.markers[1].pose.position.x = points.back().x;
+      markers_.markers[1].pose.position.y = points.back().y;
+    }
+    ROS_INFO_THROTTLE(5.0, "sacnav_planner: following a plan of %zu poses", points.size());
+  }
+
   void on_control(const ros::TimerEvent&) {
     const ros::Time now = ros::Time::now();
     const ControlOutput out = core_.tick(now.toSec());
@@ -308,7 +349,7 @@ class PlannerNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener listener_;
   ros::Publisher cmd_pub_, status_pub_, path_pub_, sectors_pub_;
-  ros::Subscriber scan_sub_, odom_sub_, goal_sub_;
+  ros::Subscriber scan_sub_, odom_sub_, goal_sub_, plan_sub_;
   ros::Timer control_timer_, path_timer_;
   geometry_msgs::Twist twist_;
   std_msgs::String status_msg_;

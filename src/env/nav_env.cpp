@@ -179,6 +179,7 @@ void NavEnv::sample_start_goal() {
 }
 
 const Observation& NavEnv::reset() {
+  plan_.clear();
   // The distance field of this world (robot radius inflated), rebuilt only when the world changes.
   if (uses_field() && field_scenario_ != scenario_.get()) {
     field_ = std::make_unique<GeodesicField>(*scenario_, scenario_->robot.radius,
@@ -198,14 +199,32 @@ const Observation& NavEnv::reset() {
   encoder_.push(obs_, Action{});
   previous_distance_ = config_.reward.preset == RewardPreset::kGeodesic
                            ? goal_potential({state_.pose.x, state_.pose.y})
-                           : obs_.goal_distance;
+                           : goal_distance_;
   return obs_;
+}
+
+void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead) {
+  SACNAV_DEMAND(lookahead > 0.0);
+  plan_.set_plan(points);
+  plan_lookahead_ = lookahead;
+  update_observation();
+  encoder_.reset();
+  encoder_.push(obs_, Action{});
 }
 
 void NavEnv::update_observation() {
   std::copy(state_.ranges.begin(), state_.ranges.end(), obs_.ranges.begin());
   const Vec2 to_goal{goal_.x - state_.pose.x, goal_.y - state_.pose.y};
-  obs_.goal_distance = norm(to_goal);
+  goal_distance_ = norm(to_goal);
+  if (plan_.active()) {
+    // The policy sees the sub-goal on the global plan.
+    const Vec2 target = plan_.subgoal({state_.pose.x, state_.pose.y}, plan_lookahead_);
+    const Vec2 to_target{target.x - state_.pose.x, target.y - state_.pose.y};
+    obs_.goal_distance = norm(to_target);
+    obs_.goal_angle = wrap_angle(std::atan2(to_target.y, to_target.x) - state_.pose.yaw);
+    return;
+  }
+  obs_.goal_distance = goal_distance_;
   obs_.goal_angle = wrap_angle(std::atan2(to_goal.y, to_goal.x) - state_.pose.yaw);
 }
 
@@ -219,7 +238,7 @@ StepResult NavEnv::step(Action action) {
   // Termination: goal (within c_d), collision (contact, or a reading below c_o), timeout.
   double min_range = scenario_->lidar.range_max;
   for (double d : obs_.ranges) min_range = std::min(min_range, d);
-  if (obs_.goal_distance < r.goal_tolerance && !state_.collided) {
+  if (goal_distance_ < r.goal_tolerance && !state_.collided) {
     result.outcome = Outcome::kGoal;
   } else if (state_.collided || min_range < r.obstacle_threshold) {
     result.outcome = Outcome::kCollision;
@@ -242,12 +261,12 @@ StepResult NavEnv::step(Action action) {
     // Potential-based shaping on the Euclidean (progress) or geodesic distance to the goal.
     const double distance = r.preset == RewardPreset::kGeodesic
                                 ? goal_potential({state_.pose.x, state_.pose.y})
-                                : obs_.goal_distance;
+                                : goal_distance_;
     result.reward = terminal + r.progress_gain * (previous_distance_ - distance) - r.step_cost;
     previous_distance_ = distance;
     return result;
   }
-  previous_distance_ = obs_.goal_distance;
+  previous_distance_ = goal_distance_;
   return result;
 }
 

@@ -1,6 +1,8 @@
 #include "sacnav/eval/evaluator.hpp"
 
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <utility>
 
@@ -23,6 +25,15 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   if (config.fixed_episodes + config.sampled_episodes == 0) {
     fail("fixed_episodes", "0", "no episodes to run (fixed_episodes + sampled_episodes = 0)");
   }
+  if (config.global_plan != "none" && config.global_plan != "shortest") {
+    fail("global_plan", config.global_plan, "must be none or shortest");
+  }
+  if (!(config.plan_clearance >= 0.0 && config.plan_clearance <= 1.0)) {
+    fail("plan_clearance", std::to_string(config.plan_clearance), "must be in [0, 1] m");
+  }
+  if (!(config.plan_lookahead > 0.0 && config.plan_lookahead <= 10.0)) {
+    fail("plan_lookahead", std::to_string(config.plan_lookahead), "must be in (0, 10] m");
+  }
   if (!(config.confidence > 0.0 && config.confidence < 1.0)) {
     fail("confidence", std::to_string(config.confidence), "must be in (0, 1)");
   }
@@ -34,9 +45,14 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   }
 }
 
-Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed) {
+Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
+                       const std::function<void(NavEnv&)>& after_reset) {
   Trajectory trajectory;
   const Observation* observation = &env.reset(seed);
+  if (after_reset) {
+    after_reset(env);
+    observation = &env.observation();
+  }
   policy.reset();
   trajectory.goal = env.goal();
   const std::size_t capacity = static_cast<std::size_t>(env.max_steps()) + 1;
@@ -133,6 +149,11 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
   Rng bootstrap = master.split();
 
   const ShortestPathGraph graph(*scenario, scenario->robot.radius, 0.0);
+  std::unique_ptr<ShortestPathGraph> plan_graph;
+  if (config.global_plan == "shortest") {
+    plan_graph = std::make_unique<ShortestPathGraph>(
+        *scenario, scenario->robot.radius + config.plan_clearance, 0.0);
+  }
   MetricsReference reference;
   reference.goal_tolerance = env_config.reward.goal_tolerance;
   reference.v_max = scenario->robot.v_max;
@@ -148,7 +169,19 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       record.set = set;
       record.index = k;
       record.seed = seeds.next_u64();
-      record.trajectory = run_episode(env, policy, record.seed);
+      // With --global-plan shortest the policy follows the exact shortest path of the world.
+      ShortestPath plan;
+      auto follow_plan = [&](NavEnv& e) {
+        // The plan keeps plan_clearance beyond the robot radius where the world allows (as a
+        // global planner on an inflated costmap does); else the exact-radius path.
+        plan = plan_graph->find({e.start().x, e.start().y}, e.goal());
+        if (!plan.found) plan = graph.find({e.start().x, e.start().y}, e.goal());
+        if (plan.found) e.set_global_plan(plan.points, config.plan_lookahead);
+      };
+      const bool planned = config.global_plan == "shortest";
+      record.trajectory = run_episode(env, policy, record.seed,
+                                      planned ? std::function<void(NavEnv&)>(follow_plan)
+                                              : std::function<void(NavEnv&)>());
       record.start = record.trajectory.poses.front();
       record.goal = record.trajectory.goal;
       reference.shortest_path_length =
@@ -261,6 +294,9 @@ json config(const EvalConfig& c) {
           {"bootstrap_resamples", c.bootstrap_resamples},
           {"clearance_substeps", c.clearance_substeps},
           {"record_trajectories", c.record_trajectories},
+          {"global_plan", c.global_plan},
+          {"plan_lookahead", c.plan_lookahead},
+          {"plan_clearance", c.plan_clearance},
           {"interval_mean", "percentile bootstrap of the mean"},
           {"interval_rate", "Wilson score"}};
 }

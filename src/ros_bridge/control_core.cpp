@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "sacnav/core/error.hpp"
 
@@ -90,6 +91,23 @@ void ControlCore::set_goal(Vec2 goal) {
 void ControlCore::clear_goal() {
   has_goal_ = false;
   goal_reached_ = false;
+  plan_.clear();
+}
+
+void ControlCore::set_plan(const std::vector<Vec2>& points) {
+  if (points.empty()) {
+    plan_.clear();
+    return;
+  }
+  for (const Vec2& p : points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      throw InputError("plan: non-finite point (" + std::to_string(p.x) + ", " +
+                       std::to_string(p.y) + ")");
+    }
+  }
+  const Vec2 end = points.back();
+  if (!has_goal_ || norm(end - goal_) > 1e-6) set_goal(end);
+  plan_.set_plan(points);
 }
 
 ControlOutput ControlCore::stop(ControlOutput out, ControlState state) {
@@ -119,9 +137,13 @@ ControlOutput ControlCore::tick(double now) {
   }
   if (has_odom_ && has_goal_) {
     const Vec2 to_goal = goal_ - Vec2{pose_.x, pose_.y};
-    observation_.goal_distance = norm(to_goal);
-    observation_.goal_angle = wrap_angle(std::atan2(to_goal.y, to_goal.x) - pose_.yaw);
-    out.goal_distance = observation_.goal_distance;
+    out.goal_distance = norm(to_goal);
+    // With a global plan the policy sees the sub-goal on it; the goal test uses the real goal.
+    const Vec2 target =
+        plan_.active() ? plan_.subgoal({pose_.x, pose_.y}, config_.plan_lookahead) : goal_;
+    const Vec2 to_target = target - Vec2{pose_.x, pose_.y};
+    observation_.goal_distance = norm(to_target);
+    observation_.goal_angle = wrap_angle(std::atan2(to_target.y, to_target.x) - pose_.yaw);
   }
 
   // Every reason not to drive, most fundamental first.
@@ -129,7 +151,7 @@ ControlOutput ControlCore::tick(double now) {
   if (!has_scan_ || !has_odom_) return stop(out, ControlState::kWaitingForInput);
   if (out.stale_scan || out.stale_odom) return stop(out, ControlState::kStaleInput);
   if (!has_goal_) return stop(out, ControlState::kNoGoal);
-  if (goal_reached_ || observation_.goal_distance <= safety.goal_tolerance) {
+  if (goal_reached_ || out.goal_distance <= safety.goal_tolerance) {
     goal_reached_ = true;
     return stop(out, ControlState::kGoalReached);
   }

@@ -56,6 +56,7 @@ void validate_planner_node_config(const PlannerNodeConfig& c, const std::string&
   require_positive(source, "control_rate", c.control_rate);
   require_positive(source, "path_rate", c.path_rate);
   require_non_negative(source, "path_min_spacing", c.path_min_spacing);
+  require_positive(source, "plan_lookahead", c.plan_lookahead);
   if (c.path_max_poses < 2) {
     reject(source, "path_max_poses", std::to_string(c.path_max_poses), "must be at least 2");
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -187,6 +188,43 @@ TEST(Evaluate, JsonHoldsSummariesEpisodesAndTrajectories) {
   EXPECT_DOUBLE_EQ(k["summary"]["fixed"]["timeout"]["rate"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(k["summary"]["fixed"]["spl"]["mean"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(k["episodes"][0]["metrics"]["spl"].get<double>(), 0.0);
+}
+
+/// Turns toward the observed goal and drives when roughly facing it (pure pursuit).
+class PursuitPolicy : public Policy {
+ public:
+  Action act(const Observation& obs) override {
+    const double omega = std::clamp(3.0 * obs.goal_angle, -2.0, 2.0);
+    return {omega, std::abs(obs.goal_angle) < 0.4 ? 0.3 : 0.0};
+  }
+  std::string name() const override { return "pursuit"; }
+};
+
+TEST(Evaluate, GlobalPlanShortestLeadsAPursuitOutOfAWall) {
+  // A wall across the straight line: pursuit of the goal drives into it; pursuit of the
+  // sub-goal on the exact shortest path goes around.
+  const auto wall = scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 2.4}}]");
+  PursuitPolicy policy;
+  EvalConfig config;
+  config.sampled_episodes = 0;
+  EnvConfig env;
+  env.max_steps = 600;
+  const EvalResult direct = evaluate(wall, policy, env, config);
+  EXPECT_EQ(direct.fixed.success.successes, 0);
+  config.global_plan = "shortest";
+  config.plan_lookahead = 0.25;  // pure pursuit cuts corners by more with a longer lookahead
+  const EvalResult planned = evaluate(wall, policy, env, config);
+  EXPECT_EQ(planned.fixed.success.successes, 1)
+      << outcome_name(planned.episodes[0].trajectory.outcome) << " after "
+      << planned.episodes[0].trajectory.steps() << " steps at "
+      << planned.episodes[0].trajectory.poses.back().x << ", "
+      << planned.episodes[0].trajectory.poses.back().y;
+  EXPECT_GT(planned.episodes[0].metrics.spl, 0.8);
+  config.global_plan = "astar";
+  EXPECT_THROW(validate_eval_config(config, "eval.yaml"), InputError);
+  config.global_plan = "shortest";
+  config.plan_lookahead = 0.0;
+  EXPECT_THROW(validate_eval_config(config, "eval.yaml"), InputError);
 }
 
 TEST(EvalConfig, BadValuesAreInputErrors) {

@@ -302,3 +302,59 @@ TEST(ControlCoreSensor, RefusesALidarThatDiffersFromThePolicys) {
 
 }  // namespace
 }  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+class RecordingPolicy final : public Policy {
+ public:
+  Observation seen;
+  int resets{0};
+  void reset() override { ++resets; }
+  Action act(const Observation& obs) override {
+    seen = obs;
+    return {0.0, 0.1};
+  }
+  std::string name() const override { return "recording"; }
+};
+
+TEST(ControlCorePlan, PolicySeesTheSubgoalAndTheGoalIsThePlansEnd) {
+  PlannerNodeConfig config;
+  config.plan_lookahead = 0.5;
+  RecordingPolicy policy;
+  ControlCore core(config, policy);
+  std::vector<float> ranges(360, 2.0f);
+  LaserScanView scan;
+  scan.angle_min = -kPi;
+  scan.angle_increment = 2.0 * kPi / 360.0;
+  scan.range_min = 0.12;
+  scan.range_max = 3.5;
+  scan.ranges = ranges.data();
+  scan.count = ranges.size();
+  ASSERT_EQ(core.on_scan(scan, 0.0, 0.0), ScanCheck::kOk);
+  core.on_odom({0.0, 0.0, 0.0}, 0.0);
+  // A detour: up 1 m, then across to (2, 1), then down to the goal (2, 0).
+  core.set_plan({{0, 0}, {0, 1}, {2, 1}, {2, 0}});
+  EXPECT_TRUE(core.has_goal());
+  EXPECT_DOUBLE_EQ(core.goal().x, 2.0);
+  const int resets = policy.resets;
+  const ControlOutput out = core.tick(0.01);
+  EXPECT_EQ(out.state, ControlState::kDriving);
+  EXPECT_NEAR(policy.seen.goal_distance, 0.5, 1e-9);     // the sub-goal (0, 0.5)
+  EXPECT_NEAR(policy.seen.goal_angle, kPi / 2, 1e-9);     // to the left
+  EXPECT_NEAR(out.goal_distance, 2.0, 1e-9);              // the real goal
+  // The same plan again keeps the policy's memory; a plan to a new goal resets it.
+  core.set_plan({{0, 0}, {0, 1}, {2, 1}, {2, 0}});
+  EXPECT_EQ(policy.resets, resets);
+  core.set_plan({{0, 0}, {1, 1}});
+  EXPECT_EQ(policy.resets, resets + 1);
+  // Bad plans change nothing; an empty one clears the plan but keeps the goal.
+  EXPECT_THROW(core.set_plan({{0, 0}, {NAN, 1}}), InputError);
+  EXPECT_TRUE(core.plan().active());
+  core.set_plan({});
+  EXPECT_FALSE(core.plan().active());
+  EXPECT_TRUE(core.has_goal());
+}
+
+}  // namespace
+}  // namespace sacnav

@@ -9,6 +9,7 @@
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/rng.hpp"
 #include "sacnav/env/observation.hpp"
+#include "sacnav/env/plan_follower.hpp"
 #include "sacnav/sim/sim.hpp"
 
 namespace sacnav {
@@ -122,6 +123,13 @@ class NavEnv {
   const Observation& reset();
   /// Applies one action (clamped to the robot limits) for one control period.
   StepResult step(Action action);
+  /// Follow a global plan this episode (call right after reset()): the observation's goal is then
+  /// the sub-goal `lookahead` metres along `points` (PlanFollower); the episode still ends at the
+  /// real goal and the reward still measures the approach to it. reset() clears the plan.
+  void set_global_plan(const std::vector<Vec2>& points, double lookahead);
+  const PlanFollower& plan() const { return plan_; }
+  /// Metres from the robot centre to the real goal (the observation's may be a sub-goal's).
+  double goal_distance() const { return goal_distance_; }
 
   const Observation& observation() const { return obs_; }
   /// Writes the network input of the observation preset (observation_size() floats).
@@ -151,6 +159,9 @@ class NavEnv {
   std::unique_ptr<GeodesicField> field_;  ///< built per world, goal set per episode
   const Scenario* field_scenario_{nullptr};
   ObservationEncoder encoder_;
+  PlanFollower plan_;
+  double plan_lookahead_{1.0};
+  double goal_distance_{0.0};
   EnvConfig config_;
   Rng rng_;
   SimState state_;

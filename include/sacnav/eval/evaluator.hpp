@@ -2,6 +2,7 @@
 // Runs any Policy on a scenario, on the scene's fixed start/goal and on sampled start/goal pairs
 // (fixed seed), records every trajectory and aggregates the metrics of docs/METRICS.md.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct EvalConfig {
   int bootstrap_resamples{2000};   ///< count of bootstrap resamples per interval
   int clearance_substeps{4};       ///< clearance samples per step
   bool record_trajectories{true};  ///< keep poses/actions/times in the result (and eval.json)
+  std::string global_plan{"none"};  ///< none, or shortest: follow the exact shortest path
+  double plan_lookahead{1.0};       ///< metres along the plan to the sub-goal (global_plan)
+  double plan_clearance{0.1};  ///< metres the plan keeps beyond the robot radius (if it can)
 
   void visit(FieldVisitor& v) {
     v.field("fixed_episodes", fixed_episodes, "count");
@@ -31,6 +35,9 @@ struct EvalConfig {
     v.field("bootstrap_resamples", bootstrap_resamples, "count");
     v.field("clearance_substeps", clearance_substeps, "count per step");
     v.field("record_trajectories", record_trajectories);
+    v.choice("global_plan", global_plan, {"none", "shortest"});
+    v.field("plan_lookahead", plan_lookahead, "m");
+    v.field("plan_clearance", plan_clearance, "m");
   }
 };
 /// Throws InputError naming `source` and the field for out-of-range values.
@@ -81,7 +88,9 @@ struct EvalResult {
 
 /// Runs one episode: env.reset(seed), policy.reset(), then act/step until the episode ends.
 /// Throws NumericalError if the policy returns a non-finite action.
-Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed);
+/// `after_reset`, if given, runs right after the reset (e.g. to give the env a global plan).
+Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
+                       const std::function<void(NavEnv&)>& after_reset = {});
 
 /// Aggregates a set of episode metrics; the bootstrap draws from `rng`.
 EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episodes,

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sacnav/env/plan_follower.hpp"
 #include "sacnav/env/policy.hpp"
 #include "sacnav/ros_bridge/node_config.hpp"
 #include "sacnav/ros_bridge/scan_converter.hpp"
@@ -55,7 +56,15 @@ class ControlCore {
   void on_odom(Pose2 pose, double receive_time);
   /// A new goal in the odometry frame: resets the policy and the goal-reached latch.
   void set_goal(Vec2 goal);
+  /// Clears the goal and the plan.
   void clear_goal();
+  /// A global plan in the odometry frame (start first, goal last): the policy then drives toward
+  /// the sub-goal plan_lookahead metres along it, and the plan's end becomes the goal (the policy
+  /// is reset only when that goal changes, so a re-published plan keeps its memory). An empty plan
+  /// clears the plan and keeps the goal. Non-finite points: InputError, nothing changes.
+  /// Allocates (the plan callback, not the control tick).
+  void set_plan(const std::vector<Vec2>& points);
+  const PlanFollower& plan() const { return plan_; }
   /// After this, every tick() returns zero with kShutdown.
   void shutdown() { shutdown_ = true; }
 
@@ -87,6 +96,7 @@ class ControlCore {
   bool goal_reached_{false};
   bool shutdown_{false};
   Action previous_;  // last command, for acceleration limits
+  PlanFollower plan_;
 };
 
 }  // namespace sacnav

@@ -36,6 +36,8 @@ struct PlannerNodeConfig {
   std::string scan_topic{"scan"};
   std::string odom_topic{"odom"};
   std::string goal_topic{"move_base_simple/goal"};
+  std::string plan_topic{"plan"};  ///< optional nav_msgs/Path from a global planner
+  double plan_lookahead{1.0};      ///< metres along the plan to the policy's sub-goal
   std::string cmd_vel_topic{"cmd_vel"};
   std::string status_topic{"sacnav/status"};
   std::string path_topic{"sacnav/path"};
@@ -58,6 +60,8 @@ struct PlannerNodeConfig {
     v.field("scan_topic", scan_topic);
     v.field("odom_topic", odom_topic);
     v.field("goal_topic", goal_topic);
+    v.field("plan_topic", plan_topic);
+    v.field("plan_lookahead", plan_lookahead, "m");
     v.field("cmd_vel_topic", cmd_vel_topic);
     v.field("status_topic", status_topic);
     v.field("path_topic", path_topic);

@@ -1,0 +1,73 @@
+#include "sacnav/env/plan_follower.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sacnav/core/error.hpp"
+
+namespace sacnav {
+
+void PlanFollower::set_plan(const std::vector<Vec2>& points) {
+  SACNAV_DEMAND(!points.empty());
+  points_.clear();
+  cumulative_.clear();
+  // Repeated points would make zero-length segments: drop them.
+  for (const Vec2& q : points) {
+    SACNAV_DEMAND(std::isfinite(q.x) && std::isfinite(q.y));
+    if (!points_.empty() && norm(q - points_.back()) < 1e-9) continue;
+    cumulative_.push_back(points_.empty() ? 0.0 : cumulative_.back() + norm(q - points_.back()));
+    points_.push_back(q);
+  }
+  progress_ = 0.0;
+  segment_ = 0;
+}
+
+void PlanFollower::clear() {
+  points_.clear();
+  cumulative_.clear();
+  progress_ = 0.0;
+  segment_ = 0;
+}
+
+Vec2 PlanFollower::point_at(double s) const {
+  if (s <= 0.0) return points_.front();
+  if (s >= cumulative_.back()) return points_.back();
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+  const std::size_t b = static_cast<std::size_t>(it - cumulative_.begin());
+  const std::size_t a = b - 1;
+  const double t = (s - cumulative_[a]) / (cumulative_[b] - cumulative_[a]);
+  return points_[a] + (points_[b] - points_[a]) * t;
+}
+
+Vec2 PlanFollower::subgoal(Vec2 p, double lookahead, double window) {
+  SACNAV_DEMAND(active());
+  if (points_.size() == 1) return points_.front();
+  // Nearest point on the segments from the last projection to `window` metres beyond it.
+  const int last_segment = static_cast<int>(points_.size()) - 2;
+  double best_distance = INFINITY, best_s = progress_;
+  int best_segment = segment_;
+  for (int k = segment_; k <= last_segment; ++k) {
+    if (cumulative_[static_cast<std::size_t>(k)] > progress_ + window) break;
+    const Vec2 a = points_[static_cast<std::size_t>(k)];
+    const Vec2 b = points_[static_cast<std::size_t>(k) + 1];
+    const Vec2 ab = b - a;
+    const double len2 = dot(ab, ab);
+    const double len = std::sqrt(len2);
+    // On the segment of the last projection, only the part ahead of it.
+    const double t_low =
+        k == segment_ ? std::clamp((progress_ - cumulative_[static_cast<std::size_t>(k)]) / len, 0.0, 1.0)
+                      : 0.0;
+    // Never beyond `window` metres of path ahead of the last projection.
+    const double t_high = std::clamp(
+        (progress_ + window - cumulative_[static_cast<std::size_t>(k)]) / len, t_low, 1.0);
+    const double t = std::clamp(dot(p - a, ab) / len2, t_low, t_high);
+    const double s = cumulative_[static_cast<std::size_t>(k)] + t * len;
+    const double d = norm(p - (a + ab * t));
+    if (d < best_distance) best_distance = d, best_s = s, best_segment = k;
+  }
+  progress_ = best_s;
+  segment_ = best_segment;
+  return point_at(progress_ + lookahead);
+}
+
+}  // namespace sacnav
