@@ -11,8 +11,9 @@ warmup_steps: 5000
 updates_per_step: 1
 update_every: 2
 buffer_capacity: 1000000
-eval_every: 100
-eval_episodes: 10
+eval_every: 200
+eval_episodes: 1
+eval_sampled: 1
 checkpoint_every: 50
 threads: 1
 sac:
@@ -28,5 +29,10 @@ nav:
 worlds:
   count: 400
   seed_begin: 1
+  generator: {family: mixed}
+# Held-out validation worlds for the periodic evaluations (policy_best.sacnav, evals.csv).
+eval_worlds:
+  count: 20
+  seed_begin: 500000
   generator: {family: mixed}
 keep_policies: true
