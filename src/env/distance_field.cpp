@@ -85,7 +85,7 @@ void GeodesicField::rasterize(const Scenario& scenario, double time) {
     }
   };
   for (const Obstacle& obstacle : scenario.obstacles) {
-    if (!obstacle.active_at(time)) continue;
+    if (!obstacle.active_at(time) || obstacle.moving()) continue;  // static scene only
     if (obstacle.kind == Obstacle::Kind::kCircle) {
       const Circle& c = obstacle.circle;
       const double reach = c.radius + r;

@@ -66,8 +66,9 @@ ShortestPathGraph::ShortestPathGraph(const Scenario& scenario, double radius, do
   SACNAV_DEMAND(radius > 0.0);
 
   // The obstacles present at `time`, and the circles a shortest path may wrap around.
+  // Moving obstacles are left out: the reference path is the static scene's.
   for (const Obstacle& obstacle : scenario.obstacles) {
-    if (!obstacle.active_at(time)) continue;
+    if (!obstacle.active_at(time) || obstacle.moving()) continue;
     if (obstacle.kind == Obstacle::Kind::kCircle) {
       obstacle_circles_.push_back(obstacle.circle);
       circles_.push_back({obstacle.circle.center, obstacle.circle.radius + radius});

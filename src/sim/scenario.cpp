@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/yaml_archive.hpp"
+#include "sim/movers.hpp"
 
 namespace sacnav {
 
@@ -16,6 +17,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // points; the largest generated world has about 550 obstacles.
 constexpr std::size_t kMaxObstacles = 100000;
 constexpr std::size_t kMaxPolygonPoints = 10000;
+constexpr std::size_t kMaxWaypoints = 1000;
+constexpr double kMaxObstacleSpeed = 10.0;  ///< m/s, the fastest any point of an obstacle moves
 
 std::string number(double value) {
   std::ostringstream out;
@@ -56,14 +59,106 @@ Vec2 read_point(const YAML::Node& node, const std::string& source, const std::st
   return p;
 }
 
-Obstacle read_obstacle(const YAML::Node& item, const std::string& source, const std::string& path) {
-  if (!item.IsMap() || item.size() != 1) {
+/// Reads `region: {x_min, y_min, x_max, y_max}` of a motion.
+void read_region(const YAML::Node& node, const std::string& source, const std::string& path,
+                 Motion& m) {
+  if (!node.IsMap()) {
     throw InputError(source + ": key '" + path +
-                     "': expected a mapping with one key (circle, box or polygon), got " +
+                     "': expected a mapping {x_min, y_min, x_max, y_max}, got " +
+                     detail::describe(node));
+  }
+  detail::YamlReader reader(node, source, path);
+  for (const char* k : {"x_min", "y_min", "x_max", "y_max"}) {
+    if (!node[k]) throw InputError(source + ": key '" + path + "." + k + "': missing");
+  }
+  reader.field("x_min", m.region_min.x, "m");
+  reader.field("y_min", m.region_min.y, "m");
+  reader.field("x_max", m.region_max.x, "m");
+  reader.field("y_max", m.region_max.y, "m");
+  reader.finish();
+  m.has_region = true;
+}
+
+/// Reads an obstacle's `motion:` mapping (docs/SCENARIOS.md, "Moving obstacles"); the keys of
+/// other motion types are unknown keys.
+Motion read_motion(const YAML::Node& node, const std::string& source, const std::string& path) {
+  if (!node.IsMap()) {
+    throw InputError(source + ": key '" + path + "': expected a mapping {type: ...}, got " +
+                     detail::describe(node));
+  }
+  if (!node["type"]) throw InputError(source + ": key '" + path + ".type': missing");
+  detail::YamlReader reader(node, source, path);
+  std::string type;
+  reader.choice("type", type, {"linear", "waypoints", "random_walk", "rotate"});
+  auto require = [&](const char* key) {
+    if (!node[key]) throw InputError(source + ": key '" + path + "." + key + "': missing");
+  };
+  Motion m;
+  auto read_optional_region = [&] {
+    reader.accept_key("region");
+    if (node["region"]) read_region(node["region"], source, path + ".region", m);
+  };
+  if (type == "linear") {
+    m.type = Motion::Type::kLinear;
+    require("velocity");
+    reader.accept_key("velocity");
+    m.velocity = read_point(node["velocity"], source, path + ".velocity");
+    read_optional_region();
+  } else if (type == "waypoints") {
+    m.type = Motion::Type::kWaypoints;
+    require("points");
+    require("speed");
+    reader.accept_key("points");
+    const YAML::Node points = node["points"];
+    if (!points.IsSequence() || points.size() == 0) {
+      throw InputError(source + ": key '" + path +
+                       ".points': expected a non-empty list of [x, y], got " +
+                       detail::describe(points));
+    }
+    if (points.size() > kMaxWaypoints) {
+      throw InputError(source + ": key '" + path + ".points': " + std::to_string(points.size()) +
+                       " points, more than the limit of " + std::to_string(kMaxWaypoints));
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      m.points.push_back(
+          read_point(points[i], source, path + ".points[" + std::to_string(i) + "]"));
+    }
+    reader.field("speed", m.speed, "m/s");
+    reader.field("pause", m.pause, "s");
+    std::string mode = "loop";
+    reader.choice("mode", mode, {"loop", "ping_pong"});
+    m.ping_pong = mode == "ping_pong";
+  } else if (type == "random_walk") {
+    m.type = Motion::Type::kRandomWalk;
+    require("speed_max");
+    reader.field("speed_min", m.speed_min, "m/s");
+    reader.field("speed_max", m.speed_max, "m/s");
+    reader.field("turn_rate_min", m.turn_rate_min, "rad/s");
+    reader.field("turn_rate_max", m.turn_rate_max, "rad/s");
+    reader.field("change_interval", m.change_interval, "s");
+    read_optional_region();
+  } else {
+    m.type = Motion::Type::kRotate;
+    require("yaw_rate");
+    reader.field("yaw_rate", m.yaw_rate, "rad/s");
+  }
+  reader.finish();
+  return m;
+}
+
+Obstacle read_obstacle(const YAML::Node& item, const std::string& source, const std::string& path) {
+  // One shape key (circle, box or polygon), optionally followed by `motion`.
+  const bool with_motion = item.IsMap() && item.size() == 2 && item["motion"];
+  if (!item.IsMap() || !(item.size() == 1 || with_motion)) {
+    throw InputError(source + ": key '" + path +
+                     "': expected a mapping with one shape key (circle, box or polygon) and "
+                     "optionally 'motion', got " +
                      detail::describe(item));
   }
-  const std::string kind = item.begin()->first.Scalar();
-  const YAML::Node body = item.begin()->second;
+  auto shape_entry = item.begin();
+  if (with_motion && shape_entry->first.Scalar() == "motion") ++shape_entry;
+  const std::string kind = shape_entry->first.Scalar();
+  const YAML::Node body = shape_entry->second;
   const std::string body_path = path + "." + kind;
   Obstacle o;
   detail::YamlReader reader(body, source, body_path);
@@ -123,6 +218,13 @@ Obstacle read_obstacle(const YAML::Node& item, const std::string& source, const 
   reader.finish();
   if (o.kind == Obstacle::Kind::kBox) {
     o.polygon = box_polygon(o.box_center, o.box_width, o.box_height, o.box_yaw);
+  }
+  if (with_motion) {
+    if (o.kind == Obstacle::Kind::kPolygon) {
+      throw InputError(source + ": key '" + path +
+                       ".motion': only circles and boxes move (this obstacle is a polygon)");
+    }
+    o.motion = read_motion(item["motion"], source, path + ".motion");
   }
   return o;
 }
@@ -227,10 +329,172 @@ void build_grid(SceneGeometry& g, double hw, double hh) {
 
 }  // namespace
 
+namespace {
+
+/// Half sizes of the axis-aligned box around a box of half sizes (hx, hy) rotated by yaw.
+Vec2 rotated_extent(double hx, double hy, double yaw) {
+  const double c = std::abs(std::cos(yaw)), s = std::abs(std::sin(yaw));
+  return {hx * c + hy * s, hx * s + hy * c};
+}
+
+/// The moving obstacle's simulator description (compile()); `hw`, `hh` the arena half sizes.
+MoverGeometry make_mover(const Obstacle& o, int index, double hw, double hh, SceneGeometry& g) {
+  const Motion& motion = o.motion;
+  MoverGeometry m;
+  m.obstacle = index;
+  m.type = motion.type;
+  m.box = o.kind == Obstacle::Kind::kBox;
+  m.appear = o.appear_at;
+  m.vanish = o.vanish_at;
+  Vec2 extent;  // half sizes of the axis-aligned box around the shape while it translates
+  if (m.box) {
+    m.half_x = 0.5 * o.box_width;
+    m.half_y = 0.5 * o.box_height;
+    m.bound = std::hypot(m.half_x, m.half_y);
+    m.start = {o.box_center.x, o.box_center.y, o.box_yaw};
+    extent = rotated_extent(m.half_x, m.half_y, o.box_yaw);
+  } else {
+    m.radius = o.circle.radius;
+    m.bound = o.circle.radius;
+    m.start = {o.circle.center.x, o.circle.center.y, 0.0};
+    extent = {m.radius, m.radius};
+  }
+  const Vec2 lo = motion.has_region ? motion.region_min : Vec2{-hw, -hh};
+  const Vec2 hi = motion.has_region ? motion.region_max : Vec2{hw, hh};
+  m.centre_min = {lo.x + extent.x, lo.y + extent.y};
+  m.centre_max = {hi.x - extent.x, hi.y - extent.y};
+  switch (motion.type) {
+    case Motion::Type::kLinear:
+      m.speed_bound = norm(motion.velocity);
+      break;
+    case Motion::Type::kRandomWalk:
+      m.speed_bound = motion.speed_max;
+      g.has_random_walk = true;
+      break;
+    case Motion::Type::kRotate:
+      m.speed_bound = std::abs(motion.yaw_rate) * m.bound;
+      break;
+    case Motion::Type::kWaypoints: {
+      m.speed_bound = motion.speed;
+      // The closed path: start, points, and for ping-pong the points back (ends not repeated).
+      std::vector<Vec2> path{{m.start.x, m.start.y}};
+      path.insert(path.end(), motion.points.begin(), motion.points.end());
+      if (motion.ping_pong) {
+        for (std::size_t k = motion.points.size() - 1; k >= 1; --k) path.push_back(path[k]);
+      }
+      m.path_first = static_cast<int>(g.path_x.size());
+      m.path_count = static_cast<int>(path.size());
+      double time = 0.0;
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        const Vec2 next = path[(k + 1) % path.size()];
+        const double length = norm(next - path[k]);
+        g.path_x.push_back(path[k].x);
+        g.path_y.push_back(path[k].y);
+        g.path_time.push_back(time);
+        g.path_length.push_back(length);
+        time += length / motion.speed + motion.pause;
+      }
+      m.period = time;
+      break;
+    }
+    case Motion::Type::kNone:
+      break;
+  }
+  return m;
+}
+
+}  // namespace
+
+const char* motion_type_name(Motion::Type type) {
+  switch (type) {
+    case Motion::Type::kNone:
+      return "none";
+    case Motion::Type::kLinear:
+      return "linear";
+    case Motion::Type::kWaypoints:
+      return "waypoints";
+    case Motion::Type::kRandomWalk:
+      return "random_walk";
+    case Motion::Type::kRotate:
+      return "rotate";
+  }
+  return "unknown";
+}
+
+double bounce_into(double x, double lo, double hi, bool& reversed) {
+  reversed = false;
+  const double length = hi - lo;
+  if (!(length > 0.0)) return lo;
+  double y = std::fmod(x - lo, 2.0 * length);
+  if (y < 0.0) y += 2.0 * length;
+  if (y > length) {
+    reversed = true;
+    return lo + 2.0 * length - y;
+  }
+  return lo + y;
+}
+
+Pose2 mover_pose_at(const Scenario& scenario, std::size_t index, double time) {
+  const SceneGeometry& g = scenario.geometry;
+  const MoverGeometry& m = g.movers[index];
+  const Motion& motion = scenario.obstacles[static_cast<std::size_t>(m.obstacle)].motion;
+  Pose2 pose = m.start;
+  switch (m.type) {
+    case Motion::Type::kLinear: {
+      bool reversed = false;
+      pose.x = bounce_into(m.start.x + motion.velocity.x * time, m.centre_min.x, m.centre_max.x,
+                           reversed);
+      pose.y = bounce_into(m.start.y + motion.velocity.y * time, m.centre_min.y, m.centre_max.y,
+                           reversed);
+      break;
+    }
+    case Motion::Type::kRotate:
+      pose.yaw = wrap_angle(m.start.yaw + motion.yaw_rate * time);
+      break;
+    case Motion::Type::kWaypoints: {
+      if (!(m.period > 0.0) || !(time > 0.0)) break;
+      const double t = std::fmod(time, m.period);
+      // The leg under way: the last one that left at or before t.
+      int k = m.path_first;
+      const int end = m.path_first + m.path_count;
+      while (k + 1 < end && g.path_time[static_cast<std::size_t>(k + 1)] <= t) ++k;
+      const auto leg = static_cast<std::size_t>(k);
+      const auto next = static_cast<std::size_t>(k + 1 < end ? k + 1 : m.path_first);
+      const double travelled = (t - g.path_time[leg]) * motion.speed;
+      const double length = g.path_length[leg];
+      const double f = length > 0.0 ? std::min(travelled / length, 1.0) : 1.0;
+      pose.x = g.path_x[leg] + f * (g.path_x[next] - g.path_x[leg]);
+      pose.y = g.path_y[leg] + f * (g.path_y[next] - g.path_y[leg]);
+      break;
+    }
+    case Motion::Type::kRandomWalk:
+    case Motion::Type::kNone:
+      break;
+  }
+  return pose;
+}
+
+Obstacle mover_shape_at(const Scenario& scenario, std::size_t index, Pose2 pose) {
+  const MoverGeometry& m = scenario.geometry.movers[index];
+  Obstacle o = scenario.obstacles[static_cast<std::size_t>(m.obstacle)];
+  if (o.kind == Obstacle::Kind::kCircle) {
+    o.circle.center = {pose.x, pose.y};
+  } else {
+    o.box_center = {pose.x, pose.y};
+    o.box_yaw = pose.yaw;
+    o.polygon = box_polygon(o.box_center, o.box_width, o.box_height, o.box_yaw);
+  }
+  return o;
+}
+
 void Scenario::compile() {
   SceneGeometry g;
   for (std::size_t index = 0; index < obstacles.size(); ++index) {
     const Obstacle& o = obstacles[index];
+    if (o.moving()) {
+      g.movers.push_back(make_mover(o, static_cast<int>(index), half_width(), half_height(), g));
+      continue;
+    }
     if (o.temporary()) g.has_temporary = true;
     if (o.kind == Obstacle::Kind::kCircle) {
       g.circle_obstacle.push_back(static_cast<int>(index));
@@ -328,7 +592,7 @@ double obstacle_distance(const Obstacle& o, Vec2 p) {
 
 }  // namespace
 
-bool disc_in_collision(const Scenario& s, Vec2 p, double radius, double time) {
+bool disc_in_static_collision(const Scenario& s, Vec2 p, double radius, double time) {
   if (std::abs(p.x) >= s.half_width() - radius || std::abs(p.y) >= s.half_height() - radius) {
     return true;
   }
@@ -368,13 +632,16 @@ bool disc_in_collision(const Scenario& s, Vec2 p, double radius, double time) {
   return false;
 }
 
-double clearance(const Scenario& s, Vec2 p, double time) {
+namespace {
+
+/// clearance() to the walls and the static obstacles.
+double static_clearance(const Scenario& s, Vec2 p, double time) {
   double best = std::min(s.half_width() - std::abs(p.x), s.half_height() - std::abs(p.y));
   const SceneGeometry& g = s.geometry;
   const SceneGeometry::Grid& grid = g.grid;
   if (grid.empty() || !(best > 0.0)) {
     for (const Obstacle& o : s.obstacles) {
-      if (!o.active_at(time)) continue;
+      if (!o.active_at(time) || o.moving()) continue;
       best = std::min(best, obstacle_distance(o, p));
     }
     return std::max(best, 0.0);
@@ -410,6 +677,165 @@ double clearance(const Scenario& s, Vec2 p, double time) {
   }
   return std::max(best, 0.0);
 }
+
+}  // namespace
+
+bool disc_hits_moving(const Scenario& s, Vec2 p, double radius, double time,
+                      const Pose2* mover_poses) {
+  const auto& movers = s.geometry.movers;
+  for (std::size_t k = 0; k < movers.size(); ++k) {
+    if (!movers::active(movers[k], time)) continue;
+    const Pose2 pose = mover_poses != nullptr ? mover_poses[k] : mover_pose_at(s, k, time);
+    if (movers::disc_touches(movers[k], pose, p, radius)) return true;
+  }
+  return false;
+}
+
+bool disc_in_collision(const Scenario& s, Vec2 p, double radius, double time,
+                       const Pose2* mover_poses) {
+  if (disc_in_static_collision(s, p, radius, time)) return true;
+  return !s.geometry.movers.empty() && disc_hits_moving(s, p, radius, time, mover_poses);
+}
+
+double clearance(const Scenario& s, Vec2 p, double time, const Pose2* mover_poses) {
+  double best = static_clearance(s, p, time);
+  const auto& movers = s.geometry.movers;
+  for (std::size_t k = 0; k < movers.size(); ++k) {
+    if (!movers::active(movers[k], time)) continue;
+    const Pose2 pose = mover_poses != nullptr ? mover_poses[k] : mover_pose_at(s, k, time);
+    best = std::min(best, movers::distance(movers[k], pose, p));
+  }
+  return best;
+}
+
+namespace {
+
+/// A moving obstacle's motion: parameters in range, and every place the shape can reach inside
+/// the arena.
+void validate_motion(const Scenario& s, const Obstacle& o, const std::string& key) {
+  const Motion& m = o.motion;
+  if (o.kind == Obstacle::Kind::kPolygon) {
+    throw InputError(s.source + ": key '" + key + "': only circles and boxes move");
+  }
+  const bool box = o.kind == Obstacle::Kind::kBox;
+  const Vec2 centre = box ? o.box_center : o.circle.center;
+  const Vec2 extent = box ? rotated_extent(0.5 * o.box_width, 0.5 * o.box_height, o.box_yaw)
+                          : Vec2{o.circle.radius, o.circle.radius};
+  const double hw = s.half_width(), hh = s.half_height();
+  auto point_text = [](Vec2 p) { return "(" + number(p.x) + ", " + number(p.y) + ")"; };
+  auto leaves_arena = [&](Vec2 c, Vec2 e) {
+    return c.x - e.x < -hw || c.x + e.x > hw || c.y - e.y < -hh || c.y + e.y > hh;
+  };
+  auto check_speed = [&](const std::string& k, double value) {
+    if (!(value <= kMaxObstacleSpeed)) {
+      invalid(s, k, "must be at most " + number(kMaxObstacleSpeed) + " m/s", value);
+    }
+  };
+  auto check_region = [&] {
+    if (!m.has_region) {
+      if (leaves_arena(centre, extent)) {
+        throw InputError(s.source + ": key '" + key + "': the obstacle at " + point_text(centre) +
+                         " does not fit inside the arena");
+      }
+      return;
+    }
+    const std::string r = key + ".region";
+    if (!(m.region_min.x < m.region_max.x)) invalid(s, r + ".x_max", "must be > x_min", m.region_max.x);
+    if (!(m.region_min.y < m.region_max.y)) invalid(s, r + ".y_max", "must be > y_min", m.region_max.y);
+    if (m.region_min.x < -hw) invalid(s, r + ".x_min", "leaves the arena", m.region_min.x);
+    if (m.region_max.x > hw) invalid(s, r + ".x_max", "leaves the arena", m.region_max.x);
+    if (m.region_min.y < -hh) invalid(s, r + ".y_min", "leaves the arena", m.region_min.y);
+    if (m.region_max.y > hh) invalid(s, r + ".y_max", "leaves the arena", m.region_max.y);
+    if (centre.x - extent.x < m.region_min.x || centre.x + extent.x > m.region_max.x ||
+        centre.y - extent.y < m.region_min.y || centre.y + extent.y > m.region_max.y) {
+      throw InputError(s.source + ": key '" + r + "': the obstacle at " + point_text(centre) +
+                       " does not start inside its region");
+    }
+  };
+  switch (m.type) {
+    case Motion::Type::kLinear:
+      check_speed(key + ".velocity", norm(m.velocity));
+      check_region();
+      break;
+    case Motion::Type::kWaypoints: {
+      if (!(m.speed > 0.0)) invalid(s, key + ".speed", "must be > 0", m.speed);
+      check_speed(key + ".speed", m.speed);
+      if (!(m.pause >= 0.0 && m.pause <= 1e6)) invalid(s, key + ".pause", "must be in [0, 1e6] s", m.pause);
+      if (m.points.empty() || m.points.size() > kMaxWaypoints) {
+        invalid(s, key + ".points", "needs 1 to " + std::to_string(kMaxWaypoints) + " points",
+                static_cast<double>(m.points.size()));
+      }
+      if (leaves_arena(centre, extent)) {
+        throw InputError(s.source + ": key '" + key + "': the obstacle at " + point_text(centre) +
+                         " does not fit inside the arena");
+      }
+      double length = 0.0;
+      Vec2 previous = centre;
+      for (std::size_t k = 0; k < m.points.size(); ++k) {
+        if (leaves_arena(m.points[k], extent)) {
+          throw InputError(s.source + ": key '" + key + ".points[" + std::to_string(k) +
+                           "]': the path leaves the arena (the obstacle at " +
+                           point_text(m.points[k]) + " crosses a wall)");
+        }
+        length += norm(m.points[k] - previous);
+        previous = m.points[k];
+      }
+      if (!(length > 0.0)) {
+        throw InputError(s.source + ": key '" + key +
+                         ".points': the path has zero length (every point is the start)");
+      }
+      break;
+    }
+    case Motion::Type::kRandomWalk:
+      if (!(m.speed_min >= 0.0)) invalid(s, key + ".speed_min", "must be >= 0", m.speed_min);
+      if (!(m.speed_max >= m.speed_min)) invalid(s, key + ".speed_max", "must be >= speed_min", m.speed_max);
+      check_speed(key + ".speed_max", m.speed_max);
+      if (!(m.turn_rate_max >= m.turn_rate_min)) {
+        invalid(s, key + ".turn_rate_max", "must be >= turn_rate_min", m.turn_rate_max);
+      }
+      if (!(std::abs(m.turn_rate_min) <= 100.0 && std::abs(m.turn_rate_max) <= 100.0)) {
+        invalid(s, key + ".turn_rate_max", "turn rates must be within [-100, 100] rad/s", m.turn_rate_max);
+      }
+      if (!(m.change_interval > 0.0 && m.change_interval <= 1e6)) {
+        invalid(s, key + ".change_interval", "must be in (0, 1e6] s", m.change_interval);
+      }
+      check_region();
+      break;
+    case Motion::Type::kRotate: {
+      if (!box) throw InputError(s.source + ": key '" + key + ".type': rotate is for boxes");
+      const double bound = std::hypot(0.5 * o.box_width, 0.5 * o.box_height);
+      check_speed(key + ".yaw_rate", std::abs(m.yaw_rate) * bound);
+      if (leaves_arena(centre, {bound, bound})) {
+        throw InputError(s.source + ": key '" + key + "': the revolving box at " +
+                         point_text(centre) + " sweeps a disc of radius " + number(bound) +
+                         " m that leaves the arena");
+      }
+      break;
+    }
+    case Motion::Type::kNone:
+      break;
+  }
+}
+
+/// Fastest any point of a moving obstacle moves, m/s.
+double motion_speed_bound(const Obstacle& o) {
+  const Motion& m = o.motion;
+  switch (m.type) {
+    case Motion::Type::kLinear:
+      return norm(m.velocity);
+    case Motion::Type::kWaypoints:
+      return m.speed;
+    case Motion::Type::kRandomWalk:
+      return m.speed_max;
+    case Motion::Type::kRotate:
+      return std::abs(m.yaw_rate) * std::hypot(0.5 * o.box_width, 0.5 * o.box_height);
+    case Motion::Type::kNone:
+      break;
+  }
+  return 0.0;
+}
+
+}  // namespace
 
 void validate_scenario(const Scenario& s) {
   if (s.name.empty()) throw InputError(s.source + ": key 'name': must be a non-empty string");
@@ -477,6 +903,7 @@ void validate_scenario(const Scenario& s) {
     if (!(o.vanish_at > o.appear_at)) {
       invalid(s, base + kind + ".vanish_at", "must be > appear_at", o.vanish_at);
     }
+    if (o.moving()) validate_motion(s, o, base + ".motion");
   }
 
   // Start and goal: inside the arena and free (with the robot radius). The start is checked
@@ -509,6 +936,20 @@ void validate_scenario(const Scenario& s) {
     if (touches_goal) {
       throw InputError(s.source + ": key 'goal': (" + number(s.goal.x) + ", " + number(s.goal.y) +
                        ") overlaps obstacles[" + std::to_string(i) + "] with the robot radius");
+    }
+    // A moving obstacle's swept region at t = 0 (where it can be during the first control
+    // period) must keep off the robot at the start and at the goal.
+    if (!o.moving() || !o.active_at(0.0)) continue;
+    const double reach = R + motion_speed_bound(o) * s.sim.dt;
+    for (const auto& [name, p] : {std::pair<const char*, Vec2>{"start", start}, {"goal", s.goal}}) {
+      const bool swept = o.kind == Obstacle::Kind::kCircle ? disc_touches_circle(p, reach, o.circle)
+                                                           : disc_touches_polygon(p, reach, o.polygon);
+      if (swept) {
+        throw InputError(s.source + ": key '" + std::string(name) + "': the robot at (" +
+                         number(p.x) + ", " + number(p.y) + ") lies in the region moving obstacles[" +
+                         std::to_string(i) + "] sweeps during the first step (t = 0 to " +
+                         number(s.sim.dt) + " s)");
+      }
     }
   }
 }
@@ -583,6 +1024,49 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(read_text_file(path, kMaxYamlBytes), path);
 }
 
+namespace {
+
+void write_motion(YAML::Emitter& out, const Motion& m) {
+  auto point = [&](Vec2 p) { out << YAML::Flow << YAML::BeginSeq << p.x << p.y << YAML::EndSeq; };
+  out << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "type" << YAML::Value << motion_type_name(m.type);
+  switch (m.type) {
+    case Motion::Type::kLinear:
+      out << YAML::Key << "velocity" << YAML::Value;
+      point(m.velocity);
+      break;
+    case Motion::Type::kWaypoints:
+      out << YAML::Key << "points" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const Vec2 p : m.points) point(p);
+      out << YAML::EndSeq;
+      out << YAML::Key << "speed" << YAML::Value << m.speed;
+      out << YAML::Key << "mode" << YAML::Value << (m.ping_pong ? "ping_pong" : "loop");
+      out << YAML::Key << "pause" << YAML::Value << m.pause;
+      break;
+    case Motion::Type::kRandomWalk:
+      out << YAML::Key << "speed_min" << YAML::Value << m.speed_min;
+      out << YAML::Key << "speed_max" << YAML::Value << m.speed_max;
+      out << YAML::Key << "turn_rate_min" << YAML::Value << m.turn_rate_min;
+      out << YAML::Key << "turn_rate_max" << YAML::Value << m.turn_rate_max;
+      out << YAML::Key << "change_interval" << YAML::Value << m.change_interval;
+      break;
+    case Motion::Type::kRotate:
+      out << YAML::Key << "yaw_rate" << YAML::Value << m.yaw_rate;
+      break;
+    case Motion::Type::kNone:
+      break;
+  }
+  if (m.has_region && (m.type == Motion::Type::kLinear || m.type == Motion::Type::kRandomWalk)) {
+    out << YAML::Key << "region" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "x_min" << YAML::Value << m.region_min.x << YAML::Key << "y_min"
+        << YAML::Value << m.region_min.y << YAML::Key << "x_max" << YAML::Value << m.region_max.x
+        << YAML::Key << "y_max" << YAML::Value << m.region_max.y << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
 std::string scenario_to_yaml(const Scenario& s) {
   YAML::Emitter out;
   out.SetDoublePrecision(10);
@@ -618,7 +1102,9 @@ std::string scenario_to_yaml(const Scenario& s) {
     }
     if (o.appear_at > 0.0) out << YAML::Key << "appear_at" << YAML::Value << o.appear_at;
     if (std::isfinite(o.vanish_at)) out << YAML::Key << "vanish_at" << YAML::Value << o.vanish_at;
-    out << YAML::EndMap << YAML::EndMap;
+    out << YAML::EndMap;
+    if (o.moving()) write_motion(out, o.motion);
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq;
   out << YAML::EndMap;

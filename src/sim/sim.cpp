@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/movers.hpp"
+
 namespace sacnav {
 
 Pose2 integrate_arc(Pose2 pose, double v, double omega, double dt) {
@@ -81,13 +83,33 @@ void walk_cells(const SceneGeometry::Grid& grid, double ox, double oy, double dx
 
 }  // namespace
 
-double cast_ray(const Scenario& scenario, Vec2 origin, Vec2 dir, double time, double max_range) {
+namespace {
+
+/// Lowers `best` to the first hit of the ray on a moving obstacle active at `time`.
+void cast_ray_movers(const Scenario& scenario, Vec2 origin, Vec2 dir, double time,
+                     const Pose2* mover_poses, double& best) {
+  const auto& list = scenario.geometry.movers;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const MoverGeometry& m = list[k];
+    if (!movers::active(m, time)) continue;
+    const Pose2 pose = mover_poses != nullptr ? mover_poses[k] : mover_pose_at(scenario, k, time);
+    const movers::Frame frame{std::cos(pose.yaw), std::sin(pose.yaw)};
+    if (movers::contains(m, pose, frame, origin.x, origin.y)) {
+      best = std::min(best, 0.0);
+      continue;
+    }
+    best = std::min(best, movers::ray(m, pose, frame, origin.x, origin.y, dir.x, dir.y));
+  }
+}
+
+double cast_ray_static(const Scenario& scenario, Vec2 origin, Vec2 dir, double time,
+                       double max_range) {
   double best =
       std::min(max_range, ray_arena(origin, dir, scenario.half_width(), scenario.half_height()));
   const SceneGeometry& g = scenario.geometry;
   if (g.grid.empty()) {
     for (const Obstacle& o : scenario.obstacles) {
-      if (!o.active_at(time)) continue;
+      if (!o.active_at(time) || o.moving()) continue;
       const double t = o.kind == Obstacle::Kind::kCircle ? ray_circle(origin, dir, o.circle)
                                                          : ray_polygon(origin, dir, o.polygon);
       best = std::min(best, t);
@@ -107,6 +129,17 @@ double cast_ray(const Scenario& scenario, Vec2 origin, Vec2 dir, double time, do
     }
   };
   walk_cells(grid, origin.x, origin.y, dir.x, dir.y, visit, [&] { return best; });
+  return best;
+}
+
+}  // namespace
+
+double cast_ray(const Scenario& scenario, Vec2 origin, Vec2 dir, double time, double max_range,
+                const Pose2* mover_poses) {
+  double best = cast_ray_static(scenario, origin, dir, time, max_range);
+  if (!scenario.geometry.movers.empty() && best > 0.0) {
+    cast_ray_movers(scenario, origin, dir, time, mover_poses, best);
+  }
   return best;
 }
 
@@ -268,22 +301,10 @@ void scan_block(const Scenario& scenario, double ox, double oy, double time, con
 
 }  // namespace
 
-void scan(const Scenario& scenario, Pose2 pose, double time, double* out, Rng& rng) {
-  const SceneGeometry& g = scenario.geometry;
-  const int beams = static_cast<int>(g.beam_cos.size());
-  const double cy = std::cos(pose.yaw);
-  const double sy = std::sin(pose.yaw);
-  // Beams in blocks with their world directions on the stack: no allocation for any beam count.
-  constexpr int kBlock = 128;
-  double dx[kBlock], dy[kBlock];
-  for (int first = 0; first < beams; first += kBlock) {
-    const int n = std::min(kBlock, beams - first);
-    for (int i = 0; i < n; ++i) {
-      dx[i] = cy * g.beam_cos[first + i] - sy * g.beam_sin[first + i];
-      dy[i] = sy * g.beam_cos[first + i] + cy * g.beam_sin[first + i];
-    }
-    scan_block(scenario, pose.x, pose.y, time, dx, dy, n, out + first);
-  }
+namespace {
+
+/// Gaussian range noise (lidar.noise_stddev), readings clipped to [0, range_max].
+void add_noise(const Scenario& scenario, double* out, int beams, Rng& rng) {
   if (scenario.lidar.noise_stddev > 0.0) {
     const double sigma = scenario.lidar.noise_stddev;
     const double range_max = scenario.lidar.range_max;
@@ -293,6 +314,182 @@ void scan(const Scenario& scenario, Pose2 pose, double time, double* out, Rng& r
   }
 }
 
+/// Lowers the `n` readings of a block to the moving obstacles' hits; returns the smallest reading
+/// on a moving obstacle (+infinity if none lowered a reading). Each mover is skipped when its
+/// bounding disc lies beyond every reading of the block.
+double scan_block_movers(const Scenario& scenario, double ox, double oy, double time,
+                         const Pose2* poses, const double* dx, const double* dy, int n,
+                         double* out) {
+  const auto& list = scenario.geometry.movers;
+  double farthest = 0.0;
+  for (int i = 0; i < n; ++i) farthest = std::max(farthest, out[i]);
+  double nearest_moving = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const MoverGeometry& m = list[k];
+    if (!movers::active(m, time)) continue;
+    const Pose2 pose = poses[k];
+    const double cx = pose.x - ox, cy = pose.y - oy;
+    const double reach = farthest + m.bound;
+    if (cx * cx + cy * cy >= reach * reach) continue;
+    const movers::Frame frame{m.box ? std::cos(pose.yaw) : 1.0, m.box ? std::sin(pose.yaw) : 0.0};
+    if (movers::contains(m, pose, frame, ox, oy)) {
+      // Sensor inside a moving obstacle: every reading is 0, as inside a static one.
+      for (int i = 0; i < n; ++i) out[i] = 0.0;
+      return 0.0;
+    }
+    for (int i = 0; i < n; ++i) {
+      const double t = movers::ray(m, pose, frame, ox, oy, dx[i], dy[i]);
+      if (t < out[i]) {
+        out[i] = t;
+        nearest_moving = std::min(nearest_moving, t);
+      }
+    }
+  }
+  return nearest_moving;
+}
+
+/// The scan with the moving obstacles at `poses` (nullptr: scripted poses at `time`).
+bool scan_at(const Scenario& scenario, Pose2 pose, double time, double* out, Rng& rng,
+             const Pose2* poses) {
+  const SceneGeometry& g = scenario.geometry;
+  const int beams = static_cast<int>(g.beam_cos.size());
+  const double cy = std::cos(pose.yaw);
+  const double sy = std::sin(pose.yaw);
+  // Scripted poses on the stack in blocks when none are given (no allocation).
+  constexpr int kMoverBlock = 64;
+  Pose2 scripted[kMoverBlock];
+  const bool with_movers = !g.movers.empty();
+  if (with_movers && poses == nullptr && g.movers.size() > kMoverBlock) {
+    // Many movers and no poses: ray by ray (rare; sense and tests).
+    for (int i = 0; i < beams; ++i) {
+      const Vec2 d{cy * g.beam_cos[i] - sy * g.beam_sin[i], sy * g.beam_cos[i] + cy * g.beam_sin[i]};
+      out[i] = cast_ray(scenario, {pose.x, pose.y}, d, time, scenario.lidar.range_max);
+    }
+  } else {
+    if (with_movers && poses == nullptr) {
+      for (std::size_t k = 0; k < g.movers.size(); ++k) scripted[k] = mover_pose_at(scenario, k, time);
+      poses = scripted;
+    }
+    // Beams in blocks with their world directions on the stack: no allocation for any beam count.
+    constexpr int kBlock = 128;
+    double dx[kBlock], dy[kBlock];
+    double nearest_static = std::numeric_limits<double>::infinity();
+    double nearest_moving = std::numeric_limits<double>::infinity();
+    for (int first = 0; first < beams; first += kBlock) {
+      const int n = std::min(kBlock, beams - first);
+      for (int i = 0; i < n; ++i) {
+        dx[i] = cy * g.beam_cos[first + i] - sy * g.beam_sin[first + i];
+        dy[i] = sy * g.beam_cos[first + i] + cy * g.beam_sin[first + i];
+      }
+      scan_block(scenario, pose.x, pose.y, time, dx, dy, n, out + first);
+      if (!with_movers) continue;
+      for (int i = 0; i < n; ++i) nearest_static = std::min(nearest_static, out[first + i]);
+      nearest_moving = std::min(nearest_moving, scan_block_movers(scenario, pose.x, pose.y, time,
+                                                                  poses, dx, dy, n, out + first));
+    }
+    if (with_movers) {
+      add_noise(scenario, out, beams, rng);
+      return nearest_moving <= nearest_static;
+    }
+  }
+  add_noise(scenario, out, beams, rng);
+  return false;
+}
+
+}  // namespace
+
+bool scan(const Scenario& scenario, Pose2 pose, double time, double* out, Rng& rng,
+          const Pose2* mover_poses) {
+  return scan_at(scenario, pose, time, out, rng, mover_poses);
+}
+
+
+namespace {
+
+/// New speed and turn rate of a random walk, drawn from the episode's walk generator.
+void draw_walk(const Motion& motion, RandomWalkState& walk, Rng& rng) {
+  walk.speed = rng.uniform(motion.speed_min, motion.speed_max);
+  walk.turn_rate = rng.uniform(motion.turn_rate_min, motion.turn_rate_max);
+}
+
+/// Pose of mover k at `tau` seconds into the step that starts at state.time: scripted motions
+/// exactly, a random walk along its straight leg (bouncing in its region).
+Pose2 pose_in_step(const Scenario& scenario, const SimState& state, std::size_t k, double tau) {
+  const MoverGeometry& m = scenario.geometry.movers[k];
+  if (m.type != Motion::Type::kRandomWalk) return mover_pose_at(scenario, k, state.time + tau);
+  const RandomWalkState& walk = state.walks[k];
+  const Pose2 from = state.obstacle_poses[k];
+  const double travel = walk.speed * tau;
+  bool reversed = false;
+  return {bounce_into(from.x + travel * std::cos(walk.heading), m.centre_min.x, m.centre_max.x,
+                      reversed),
+          bounce_into(from.y + travel * std::sin(walk.heading), m.centre_min.y, m.centre_max.y,
+                      reversed),
+          from.yaw};
+}
+
+/// Moves every obstacle from state.time to state.time + dt (state.time itself is not changed):
+/// scripted poses at the new time; a random walk along its leg, reflected at its region's border,
+/// then turned, with a new speed and turn rate every change_interval.
+void move_obstacles(const Scenario& scenario, SimState& state, double dt) {
+  const auto& list = scenario.geometry.movers;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const MoverGeometry& m = list[k];
+    if (m.type != Motion::Type::kRandomWalk) {
+      state.obstacle_poses[k] = mover_pose_at(scenario, k, state.time + dt);
+      continue;
+    }
+    RandomWalkState& walk = state.walks[k];
+    Pose2& pose = state.obstacle_poses[k];
+    const double c = std::cos(walk.heading), s = std::sin(walk.heading);
+    bool flip_x = false, flip_y = false;
+    pose.x = bounce_into(pose.x + walk.speed * dt * c, m.centre_min.x, m.centre_max.x, flip_x);
+    pose.y = bounce_into(pose.y + walk.speed * dt * s, m.centre_min.y, m.centre_max.y, flip_y);
+    walk.heading =
+        wrap_angle(std::atan2(flip_y ? -s : s, flip_x ? -c : c) + walk.turn_rate * dt);
+    walk.next_change -= dt;
+    if (walk.next_change <= 1e-9) {
+      const Motion& motion = scenario.obstacles[static_cast<std::size_t>(m.obstacle)].motion;
+      draw_walk(motion, walk, state.walk_rng);
+      walk.next_change += motion.change_interval;
+    }
+  }
+}
+
+/// Earliest time in (0, horizon] (seconds into the step) at which the robot, moving from `start`
+/// with (v, omega), touches a moving obstacle; +infinity if none. A mover that cannot come within
+/// reach during the step is skipped; the others are checked at n equal sub-steps with n such that
+/// the two approach each other by at most kMovingSubstepTravel between checks.
+double first_moving_contact(const Scenario& scenario, const SimState& state, Pose2 start,
+                            Action a, double dt, double horizon) {
+  const auto& list = scenario.geometry.movers;
+  const double radius = scenario.robot.radius;
+  const double robot_travel = std::abs(a.v) * dt;
+  double earliest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const MoverGeometry& m = list[k];
+    const double travel = robot_travel + m.speed_bound * dt;
+    const Pose2 at = state.obstacle_poses[k];
+    const double gap = std::hypot(start.x - at.x, start.y - at.y) - radius - m.bound;
+    if (gap > travel) continue;
+    const int n = std::max(1, static_cast<int>(std::ceil(travel / kMovingSubstepTravel)));
+    for (int j = 1; j <= n; ++j) {
+      const double tau = dt * j / n;
+      if (tau > horizon + 1e-12 || tau >= earliest) break;
+      if (!movers::active(m, state.time + tau)) continue;
+      const Pose2 robot = integrate_arc(start, a.v, a.omega, tau);
+      if (movers::disc_touches(m, pose_in_step(scenario, state, k, tau), {robot.x, robot.y},
+                               radius)) {
+        earliest = tau;
+        break;
+      }
+    }
+  }
+  return earliest;
+}
+
+}  // namespace
+
 void reset_state(const Scenario& scenario, SimState& state, Pose2 pose, Rng& rng) {
   state.pose = pose;
   state.pose.yaw = wrap_angle(pose.yaw);
@@ -301,31 +498,85 @@ void reset_state(const Scenario& scenario, SimState& state, Pose2 pose, Rng& rng
   state.time = 0.0;
   state.steps = 0;
   state.ranges.assign(scenario.geometry.beam_cos.size(), 0.0);
-  state.collided = disc_in_collision(scenario, {pose.x, pose.y}, scenario.robot.radius, state.time);
-  scan(scenario, state.pose, state.time, state.ranges.data(), rng);
+  // Moving obstacles at their t = 0 poses; random walks draw from a generator of their own,
+  // seeded from the episode's (static scenes draw nothing: their streams are unchanged).
+  const auto& list = scenario.geometry.movers;
+  state.obstacle_poses.resize(list.size());
+  state.walks.assign(list.size(), RandomWalkState{});
+  for (std::size_t k = 0; k < list.size(); ++k) state.obstacle_poses[k] = list[k].start;
+  if (scenario.geometry.has_random_walk) {
+    state.walk_rng.reseed(rng.next_u64());
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list[k].type != Motion::Type::kRandomWalk) continue;
+      const Motion& motion = scenario.obstacles[static_cast<std::size_t>(list[k].obstacle)].motion;
+      state.walks[k].heading = state.walk_rng.uniform(-kPi, kPi);
+      draw_walk(motion, state.walks[k], state.walk_rng);
+      state.walks[k].next_change = motion.change_interval;
+    }
+  }
+  const Vec2 p{pose.x, pose.y};
+  const double radius = scenario.robot.radius;
+  state.collided = disc_in_static_collision(scenario, p, radius, state.time);
+  state.collided_moving =
+      !state.collided && !list.empty() &&
+      disc_hits_moving(scenario, p, radius, state.time, state.obstacle_poses.data());
+  state.collided = state.collided || state.collided_moving;
+  state.nearest_moving = scan(scenario, state.pose, state.time, state.ranges.data(), rng,
+                              list.empty() ? nullptr : state.obstacle_poses.data());
 }
 
 void step(const Scenario& scenario, SimState& state, Action action, Rng& rng) {
   const double dt = scenario.sim.dt;
   const Action a = clamp_action(scenario.robot, action, state.v, state.omega, dt);
-  // Sub-steps so the robot moves at most half its radius between collision checks: a disc cannot
-  // pass through any obstacle without one check seeing contact.
+  const Pose2 start = state.pose;
+  // Static obstacles: sub-steps so the robot moves at most half its radius between collision
+  // checks: a disc cannot pass through any obstacle without one check seeing contact.
   const double travel = std::abs(a.v) * dt;
   const int substeps =
       std::max(1, static_cast<int>(std::ceil(travel / (0.5 * scenario.robot.radius))));
   const double h = dt / substeps;
   bool collided = false;
+  int contact_substep = substeps;
   for (int k = 1; k <= substeps && !collided; ++k) {
     state.pose = integrate_arc(state.pose, a.v, a.omega, h);
     const double t = state.time + k * h;
-    collided = disc_in_collision(scenario, {state.pose.x, state.pose.y}, scenario.robot.radius, t);
+    collided =
+        disc_in_static_collision(scenario, {state.pose.x, state.pose.y}, scenario.robot.radius, t);
+    if (collided) contact_substep = k;
+  }
+  // Moving obstacles: their motion and the robot's over the step, up to a static contact; the
+  // robot stops where it first touches either.
+  bool collided_moving = false;
+  const bool with_movers = !scenario.geometry.movers.empty();
+  if (with_movers) {
+    const double horizon = contact_substep * h;
+    const double contact = first_moving_contact(scenario, state, start, a, dt, horizon);
+    if (contact <= horizon) {
+      collided = true;
+      collided_moving = true;
+      state.pose = integrate_arc(start, a.v, a.omega, contact);
+    }
+    move_obstacles(scenario, state, dt);
   }
   state.v = a.v;
   state.omega = a.omega;
   state.time += dt;
   state.steps += 1;
   state.collided = collided;
-  scan(scenario, state.pose, state.time, state.ranges.data(), rng);
+  state.collided_moving = collided_moving;
+  state.nearest_moving = scan(scenario, state.pose, state.time, state.ranges.data(), rng,
+                              with_movers ? state.obstacle_poses.data() : nullptr);
+}
+
+void advance_obstacles(const Scenario& scenario, SimState& state) {
+  move_obstacles(scenario, state, scenario.sim.dt);
+  state.time += scenario.sim.dt;
+}
+
+void obstacle_poses_at(const Scenario& scenario, const SimState& state, double time, Pose2* out) {
+  for (std::size_t k = 0; k < scenario.geometry.movers.size(); ++k) {
+    out[k] = pose_in_step(scenario, state, k, time - state.time);
+  }
 }
 
 void reduce_to_sectors(const double* ranges, int beam_count, double* sectors, int sector_count) {

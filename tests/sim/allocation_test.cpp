@@ -53,6 +53,42 @@ TEST(Allocation, EnvStepAndScanNeverAllocate) {
   }
 }
 
+TEST(Allocation, EnvStepWithMovingObstaclesNeverAllocates) {
+  auto scenario = std::make_shared<const Scenario>(parse_scenario(R"(
+name: movers
+arena: {width: 6.0, height: 6.0}
+start: {x: -2.0, y: 2.0, yaw: 0.0}
+goal: {x: 2.0, y: -2.0}
+obstacles:
+  - circle: {x: 0.0, y: 0.0, radius: 0.2}
+    motion: {type: linear, velocity: [0.4, 0.3]}
+  - circle: {x: -2.0, y: -1.0, radius: 0.15}
+    motion: {type: waypoints, points: [[-1.0, -1.0], [-1.0, 0.0]], speed: 0.5, pause: 0.5}
+  - box: {x: 1.5, y: 1.5, width: 0.8, height: 0.1}
+    motion: {type: rotate, yaw_rate: 0.7}
+  - circle: {x: 1.0, y: -1.0, radius: 0.2}
+    motion: {type: random_walk, speed_min: 0.1, speed_max: 0.4, turn_rate_min: -1.0, turn_rate_max: 1.0}
+  - box: {x: -1.0, y: 1.0, width: 0.3, height: 0.3}
+)",
+                                                                   "movers"));
+  EnvConfig config;
+  config.start_goal = StartGoalMode::kSampled;
+  NavEnv env(scenario, config);
+  env.reset(3);
+  Rng rng(4);
+  const long before = g_allocations.load();
+  int episodes = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const StepResult r = env.step({rng.uniform(-2, 2), rng.uniform(0, 0.34)});
+    if (r.outcome != Outcome::kRunning) {
+      env.reset();
+      ++episodes;
+    }
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GT(episodes, 0);
+}
+
 TEST(Allocation, DenseScanNeverAllocates) {
   Scenario s = load_scenario(std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/lab.yaml");
   s.lidar.beams = 720;

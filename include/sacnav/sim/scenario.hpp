@@ -58,7 +58,33 @@ struct SimConfig {
   void visit(FieldVisitor& v) { v.field("dt", dt, "s"); }
 };
 
-/// One obstacle as written in the scenario file. Boxes are stored as their corner polygon too.
+/// How an obstacle moves (docs/SCENARIOS.md, "Moving obstacles"). A moving obstacle's pose is a
+/// function of the time since the episode start (and, for random walks, of the episode's random
+/// generator). Moving obstacles pass through each other and through static obstacles.
+struct Motion {
+  enum class Type { kNone, kLinear, kWaypoints, kRandomWalk, kRotate };
+  Type type{Type::kNone};
+  /// Linear and random walk: the whole shape stays inside [region_min, region_max] (metres),
+  /// bouncing off its border; without a region, the arena.
+  bool has_region{false};
+  Vec2 region_min;
+  Vec2 region_max;
+  Vec2 velocity;             ///< linear, m/s
+  std::vector<Vec2> points;  ///< waypoints, metres, visited after the obstacle's own position
+  double speed{0.0};         ///< waypoints, m/s along the path
+  bool ping_pong{false};     ///< waypoints: back along the points (true) or straight to the start
+  double pause{0.0};         ///< waypoints, seconds of rest at every point (the start included)
+  double speed_min{0.0};     ///< random walk, m/s
+  double speed_max{0.0};     ///< random walk, m/s
+  double turn_rate_min{0.0};  ///< random walk, rad/s
+  double turn_rate_max{0.0};  ///< random walk, rad/s
+  double change_interval{1.0};  ///< random walk, seconds between draws of speed and turn rate
+  double yaw_rate{0.0};         ///< rotate (boxes), rad/s about the box centre
+};
+const char* motion_type_name(Motion::Type type);
+
+/// One obstacle as written in the scenario file. Boxes are stored as their corner polygon too
+/// (for a moving obstacle: the shape at t = 0).
 struct Obstacle {
   enum class Kind { kCircle, kBox, kPolygon };
   Kind kind{Kind::kCircle};
@@ -71,13 +97,35 @@ struct Obstacle {
   double appear_at{0.0};   ///< seconds of simulated time; present from this time on
   double vanish_at{std::numeric_limits<double>::infinity()};  ///< seconds; gone from this time on
 
+  Motion motion;           ///< Type::kNone: static
+
   bool active_at(double time) const { return appear_at <= time && time < vanish_at; }
+  bool moving() const { return motion.type != Motion::Type::kNone; }
   bool temporary() const {
     return appear_at > 0.0 || vanish_at != std::numeric_limits<double>::infinity();
   }
 };
 
+/// A moving obstacle as the simulator uses it, built by compile() (SceneGeometry::movers).
+struct MoverGeometry {
+  int obstacle{-1};  ///< index into Scenario::obstacles
+  Motion::Type type{Motion::Type::kLinear};
+  bool box{false};             ///< box, else circle
+  double radius{0.0};          ///< circle, metres
+  double half_x{0.0};          ///< box, metres, half size along its local x
+  double half_y{0.0};          ///< box, metres
+  double bound{0.0};           ///< metres: the shape lies within this distance of its centre
+  double speed_bound{0.0};     ///< m/s: no point of the shape moves faster
+  Pose2 start;                 ///< centre and yaw at t = 0
+  Vec2 centre_min, centre_max;  ///< linear, random walk: where the centre may go (metres)
+  int path_first{0};           ///< waypoints: the closed path's points in SceneGeometry::path_*
+  int path_count{0};
+  double period{0.0};          ///< waypoints, seconds for one round (pauses included)
+  double appear{0.0}, vanish{0.0};  ///< seconds, as Obstacle::appear_at / vanish_at
+};
+
 /// Flattened geometry for fast sensing and collision, built from the obstacles by compile().
+/// Moving obstacles are kept out of the static lists and the grid (SceneGeometry::movers).
 struct SceneGeometry {
   // Circles, structure of arrays.
   std::vector<double> circle_x, circle_y, circle_r, circle_appear, circle_vanish;
@@ -125,6 +173,11 @@ struct SceneGeometry {
   // Beam directions in the robot frame.
   std::vector<double> beam_cos, beam_sin, beam_angle;
   bool has_temporary{false};
+  /// Moving obstacles, and the closed paths of waypoint motions: leg k of a path goes from point
+  /// k to point k + 1 (the last back to the first), leaving at path_time[k] seconds of the round.
+  std::vector<MoverGeometry> movers;
+  std::vector<double> path_x, path_y, path_time, path_length;
+  bool has_random_walk{false};
 };
 
 struct Scenario {
@@ -156,10 +209,31 @@ std::string scenario_to_yaml(const Scenario& scenario);
 /// Checks a scenario that was built in code; throws InputError as parse_scenario does.
 void validate_scenario(const Scenario& scenario);
 
+// Queries at one instant. `mover_poses` holds the pose of every moving obstacle
+// (geometry.movers order, e.g. SimState::obstacle_poses); nullptr places each at its scripted pose
+// at `time` (mover_pose_at), where a random walk stays at its t = 0 pose.
+
 /// True if a robot disc at `p` overlaps any obstacle active at `time` or leaves the arena.
-bool disc_in_collision(const Scenario& scenario, Vec2 p, double radius, double time);
+bool disc_in_collision(const Scenario& scenario, Vec2 p, double radius, double time,
+                       const Pose2* mover_poses = nullptr);
+/// disc_in_collision against the walls and the static obstacles only.
+bool disc_in_static_collision(const Scenario& scenario, Vec2 p, double radius, double time);
+/// True if the disc overlaps a moving obstacle active at `time` (walls and static ones ignored).
+bool disc_hits_moving(const Scenario& scenario, Vec2 p, double radius, double time,
+                      const Pose2* mover_poses);
 /// Smallest distance from p to any active obstacle surface or wall (negative inside is clipped
 /// to 0), metres.
-double clearance(const Scenario& scenario, Vec2 p, double time);
+double clearance(const Scenario& scenario, Vec2 p, double time,
+                 const Pose2* mover_poses = nullptr);
+
+/// Pose (centre, yaw) of moving obstacle `mover` (geometry.movers index) at `time` seconds for
+/// linear, waypoint and rotating motions; a random walk's t = 0 pose (its later poses depend on
+/// the episode: SimState).
+Pose2 mover_pose_at(const Scenario& scenario, std::size_t mover, double time);
+/// Shape of a moving obstacle at `pose`: a circle or the box's corner polygon.
+Obstacle mover_shape_at(const Scenario& scenario, std::size_t mover, Pose2 pose);
+/// Reflects coordinate x into [lo, hi] as a point moving along x would bounce between the two
+/// walls; `reversed` is set when the bounces leave it moving the other way.
+double bounce_into(double x, double lo, double hi, bool& reversed);
 
 }  // namespace sacnav
