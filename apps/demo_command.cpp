@@ -2,7 +2,9 @@
 //  1. draws the seven paper scenes;
 //  2. drives each scene with the trained EP-PER-SAC policy committed under models/ (or, where no
 //     policy is committed for a scene, says so and drives the DWA baseline instead);
-//  3. trains a fresh EP-PER-SAC policy on the obstacle-free scene (a one-run experiment, with a
+//  3. drives the generalist planner (models/generalist.sacnav, trained on generated worlds only)
+//     on every paper scene and on a few worlds of the held-out test set (scenarios/test);
+//  4. trains a fresh EP-PER-SAC policy on the obstacle-free scene (a one-run experiment, with a
 //     progress bar), evaluates it and writes the report figures from its result files.
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -10,6 +12,7 @@
 
 #include <climits>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,6 +29,10 @@ namespace {
 
 const char* const kScenes[] = {"obstacle_free", "discrete", "one_shape", "u_shape",
                                "mixed_1",       "mixed_2",  "lab"};
+
+/// A few held-out test worlds (scenarios/test), one per family, driven by the generalist.
+const char* const kDemoTestWorlds[] = {"cellular-900000", "clutter-901000", "traps-902000",
+                                       "rooms-903000", "mixed-904000"};
 
 /// The one-run experiment trained by the demo (embedded defaults): the settings of
 /// configs/reduced.yaml on obstacle_free (2 x 64 nets, progress reward, 500-step episodes), whose
@@ -60,6 +67,7 @@ void add_demo_command(CLI::App& app) {
   struct Args {
     std::string scenes = std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper";
     std::string models = std::string(SACNAV_SOURCE_DIR) + "/models";
+    std::string test_worlds = std::string(SACNAV_SOURCE_DIR) + "/scenarios/test";
     std::string out = "out/demo";
     int train_episodes = 300;
     int threads = 1;
@@ -68,6 +76,8 @@ void add_demo_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--scenes", a->scenes, "Folder with the scenario files");
   cmd->add_option("--models", a->models, "Folder with trained policies <scene>.sacnav");
+  cmd->add_option("--test-worlds", a->test_worlds,
+                  "Folder of the held-out test worlds the generalist drives a few of");
   cmd->add_option("--out", a->out, "Output folder");
   cmd->add_option("--train-episodes", a->train_episodes, "Episodes of the fresh training run");
   cmd->add_option("--threads", a->threads, "LibTorch threads of the fresh training run");
@@ -78,7 +88,7 @@ void add_demo_command(CLI::App& app) {
     make_folders(a->out + "/scenes");
 
     // 1. The scenes.
-    std::printf("== 1/3  the paper's scenes (pictures in %s/scenes)\n", a->out.c_str());
+    std::printf("== 1/4  the paper's scenes (pictures in %s/scenes)\n", a->out.c_str());
     for (const char* name : kScenes) {
       const Scenario s = load_scenario(a->scenes + "/" + name + ".yaml");
       MapImage image(s);
@@ -91,7 +101,7 @@ void add_demo_command(CLI::App& app) {
     }
 
     // 2. The committed policies, evaluated from the fixed start of each scene.
-    std::printf("\n== 2/3  trained EP-PER-SAC policies from %s driving each scene\n",
+    std::printf("\n== 2/4  trained EP-PER-SAC policies from %s driving each scene\n",
                 a->models.c_str());
     int failures = 0;
     for (const char* name : kScenes) {
@@ -122,11 +132,43 @@ void add_demo_command(CLI::App& app) {
           m["path_length"].get<double>(), m["min_clearance"].get<double>(), out.c_str());
     }
 
+    // 3. The generalist: one policy for every scene, none of them seen in training.
+    const std::string generalist = a->models + "/generalist.sacnav";
+    std::printf("\n== 3/4  the generalist planner %s on every paper scene and %zu test worlds\n",
+                generalist.c_str(), std::size(kDemoTestWorlds));
+    if (!path_exists(generalist)) {
+      std::printf("  no generalist committed\n");
+      ++failures;
+    } else {
+      std::vector<std::string> worlds;
+      for (const char* name : kScenes) worlds.push_back(a->scenes + "/" + name + ".yaml");
+      for (const char* name : kDemoTestWorlds) worlds.push_back(a->test_worlds + "/" + name + ".yaml");
+      for (const std::string& world : worlds) {
+        const std::string name = world.substr(world.find_last_of('/') + 1, std::string::npos);
+        const std::string stem = name.substr(0, name.size() - 5);
+        const std::string out = a->out + "/generalist/" + stem;
+        make_folders(out);
+        if (run_self({"eval", "--policy", generalist, "--scenario", world, "--sampled", "0",
+                      "--out", out},
+                     out + "/eval.log") != 0) {
+          std::printf("  %-16s evaluation failed (see %s/eval.log)\n", stem.c_str(), out.c_str());
+          ++failures;
+          continue;
+        }
+        const auto result = nlohmann::json::parse(read_text_file(out + "/eval.json"));
+        const auto& m = result["episodes"][0]["metrics"];
+        std::printf("  %-16s %-9s %4d steps, %5.2f m path (shortest %5.2f m), SPL %.2f -> %s/paths.png\n",
+                    stem.c_str(), m["outcome"].get<std::string>().c_str(), m["steps"].get<int>(),
+                    m["path_length"].get<double>(), m["shortest_path_length"].get<double>(),
+                    m["spl"].get<double>(), out.c_str());
+      }
+    }
+
 #ifdef SACNAV_HAVE_TORCH
-    // 3. A fresh EP-PER-SAC run on the obstacle-free scene, then its report.
+    // 4. A fresh EP-PER-SAC run on the obstacle-free scene, then its report.
     if (!a->no_train) {
       std::printf(
-          "\n== 3/3  training a fresh EP-PER-SAC policy on obstacle_free (%d episodes, %d "
+          "\n== 4/4  training a fresh EP-PER-SAC policy on obstacle_free (%d episodes, %d "
           "thread%s)\n",
           a->train_episodes, a->threads, a->threads == 1 ? "" : "s");
       const std::string config = a->out + "/demo_experiment.yaml";
@@ -154,7 +196,7 @@ void add_demo_command(CLI::App& app) {
                   a->out.c_str());
     }
 #else
-    std::printf("\n== 3/3  skipped: this build has no LibTorch learner\n");
+    std::printf("\n== 4/4  skipped: this build has no LibTorch learner\n");
 #endif
     std::printf("\nsacnav demo: done; outputs in %s\n", a->out.c_str());
     if (failures > 0) std::exit(1);
