@@ -25,10 +25,10 @@ void run_check(const std::vector<std::string>& files) {
     int temporary = 0;
     for (const Obstacle& o : s.obstacles) temporary += o.temporary() ? 1 : 0;
     std::printf(
-        "ok %s: '%s', %.2f x %.2f m, %zu obstacles (%d temporary), start (%.2f, %.2f), goal (%.2f, "
-        "%.2f)\n",
+        "ok %s: '%s', %.2f x %.2f m, %zu obstacles (%d temporary, %zu moving), start (%.2f, "
+        "%.2f), goal (%.2f, %.2f)\n",
         file.c_str(), s.name.c_str(), s.arena_width, s.arena_height, s.obstacles.size(), temporary,
-        s.start.x, s.start.y, s.goal.x, s.goal.y);
+        s.geometry.movers.size(), s.start.x, s.start.y, s.goal.x, s.goal.y);
   }
 }
 
@@ -45,20 +45,43 @@ void run_render(const std::string& file, const std::string& out, double time, do
               image.height(), s.name.c_str(), time);
 }
 
-void run_sense(const std::string& file, const std::string& pose_text, double time) {
+/// The scene at `time` seconds from the episode start, as an episode seeded with `seed` sees it:
+/// temporary obstacles present then, moving ones where they are then (random walks stepped from
+/// t = 0 with the episode's generator). Prints ranges, collision, goal distance and angle, and
+/// for scenes with moving obstacles their poses ("obstacles": [[x, y, yaw], ...]).
+void run_sense(const std::string& file, const std::string& pose_text, double time,
+               std::uint64_t seed) {
+  if (!(time >= 0.0 && time <= 1e6)) {
+    throw InputError("option --time: must be in [0, 1e6] s, got " + std::to_string(time));
+  }
   const Scenario s = load_scenario(file);
   const std::vector<double> p = parse_number_list(pose_text, "--pose", 3);
   const Pose2 pose{p[0], p[1], p[2]};
   std::vector<double> ranges(s.geometry.beam_cos.size());
-  Rng rng(0);
-  scan(s, pose, time, ranges.data(), rng);
+  Rng rng(seed);
+  std::vector<Pose2> movers(s.geometry.movers.size());
+  if (!movers.empty()) {
+    // The obstacles' motion from t = 0 to `time` (the robot's pose plays no part in it).
+    SimState state;
+    reset_state(s, state, s.start, rng);
+    const double dt = s.sim.dt;
+    while (state.time + dt <= time + 1e-9 * dt) advance_obstacles(s, state);
+    obstacle_poses_at(s, state, time, movers.data());
+  }
+  const Pose2* poses = movers.empty() ? nullptr : movers.data();
+  scan(s, pose, time, ranges.data(), rng, poses);
   const double dx = s.goal.x - pose.x;
   const double dy = s.goal.y - pose.y;
   nlohmann::json out;
   out["ranges"] = ranges;
-  out["collision"] = disc_in_collision(s, {pose.x, pose.y}, s.robot.radius, time);
+  out["collision"] = disc_in_collision(s, {pose.x, pose.y}, s.robot.radius, time, poses);
   out["goal_distance"] = std::hypot(dx, dy);
   out["goal_angle"] = wrap_angle(std::atan2(dy, dx) - pose.yaw);
+  if (!movers.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const Pose2& m : movers) list.push_back({m.x, m.y, m.yaw});
+    out["obstacles"] = list;
+  }
   std::printf("%s\n", out.dump().c_str());
 }
 
@@ -66,6 +89,7 @@ struct GenerateArgs {
   std::string family, config_file, out;
   long long count = 1;
   long long seed = 0;
+  int moving = -1;  ///< --moving K; -1: the config's moving.count
   std::vector<std::string> assignments;
 };
 
@@ -81,6 +105,8 @@ void run_generate(const GenerateArgs& a) {
   GeneratorConfig config;
   if (!a.config_file.empty()) config = config_from_yaml_file<GeneratorConfig>(a.config_file);
   if (!a.family.empty()) set_generator_parameter(config, "family=" + a.family);
+  if (a.moving >= 0) set_generator_parameter(config, "moving.count=" + std::to_string(a.moving));
+  if (a.moving < -1) throw InputError("option --moving: must be >= 0, got " + std::to_string(a.moving));
   for (const std::string& assignment : a.assignments) set_generator_parameter(config, assignment);
   validate_generator_config(config, a.config_file.empty() ? "generator" : a.config_file);
   if (a.count < 1 || a.count > 1000000) {
@@ -147,6 +173,10 @@ void add_scenario_commands(CLI::App& app) {
   generate->add_option("--count", g->count, "Number of worlds")->required();
   generate->add_option("--seed", g->seed, "Seed of the first world")->required();
   generate->add_option("--out", g->out, "Output folder")->required();
+  generate->add_option("--moving", g->moving,
+                       "Moving obstacles per world (random linear, waypoint, random-walk and "
+                       "revolving-door motions off the start and goal; default: the config's "
+                       "moving.count, 0)");
   generate->add_option("--config", g->config_file,
                        "GeneratorConfig YAML (family, robot, lidar, sim and family sections)");
   generate->add_option("--set", g->assignments,
@@ -159,14 +189,22 @@ void add_scenario_commands(CLI::App& app) {
   struct SenseArgs {
     std::string file, pose;
     double time = 0.0;
+    long long seed = 0;
   };
   auto s = std::make_shared<SenseArgs>();
   sense->add_option("--scenario", s->file, "Scenario YAML file")->required();
   sense->add_option("--pose", s->pose, "Robot pose X,Y,YAW (metres, radians)")
       ->required()
       ->allow_extra_args(false);
-  sense->add_option("--time", s->time, "Simulated time in seconds (temporary obstacles)");
-  sense->callback([s] { run_sense(s->file, s->pose, s->time); });
+  sense->add_option("--time", s->time,
+                    "Seconds from the episode start: temporary obstacles present then, moving "
+                    "ones where they are then (0 = the scene as written)");
+  sense->add_option("--seed", s->seed,
+                    "Episode seed: the random walks' draws and the lidar noise (default 0)");
+  sense->callback([s] {
+    if (s->seed < 0) throw InputError("option --seed: must be >= 0, got " + std::to_string(s->seed));
+    run_sense(s->file, s->pose, s->time, static_cast<std::uint64_t>(s->seed));
+  });
 
   add_drive_command(app);
 }

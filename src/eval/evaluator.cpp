@@ -61,6 +61,12 @@ Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
   trajectory.actions.reserve(capacity);
   trajectory.poses.push_back(env.state().pose);
   trajectory.times.push_back(env.state().time);
+  // Moving obstacles: their poses with every robot pose.
+  const std::vector<Pose2>& obstacles = env.state().obstacle_poses;
+  trajectory.obstacle_count = static_cast<int>(obstacles.size());
+  trajectory.obstacle_poses.reserve(capacity * obstacles.size());
+  trajectory.obstacle_poses.insert(trajectory.obstacle_poses.end(), obstacles.begin(),
+                                   obstacles.end());
 
   // Act and step until goal, collision or timeout; record what the robot actually did.
   for (;;) {
@@ -75,8 +81,12 @@ Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
     trajectory.actions.push_back({state.omega, state.v});
     trajectory.poses.push_back(state.pose);
     trajectory.times.push_back(state.time);
+    trajectory.obstacle_poses.insert(trajectory.obstacle_poses.end(),
+                                     state.obstacle_poses.begin(), state.obstacle_poses.end());
     if (result.outcome != Outcome::kRunning) {
       trajectory.outcome = result.outcome;
+      trajectory.collision_moving =
+          result.outcome == Outcome::kCollision && collision_with_moving(state);
       break;
     }
     SACNAV_DEMAND(trajectory.steps() <= env.max_steps());
@@ -91,12 +101,14 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
   summary.episodes = static_cast<int>(episodes.size());
   int goals = 0;
   int collisions = 0;
+  int collisions_moving = 0;
   int timeouts = 0;
   std::vector<double> steps, length, time, ratio, d_omega, d_v, jerk_v, jerk_omega, clearance, barn,
       spl;
   for (const EpisodeMetrics* m : episodes) {
     goals += m->outcome == Outcome::kGoal;
     collisions += m->outcome == Outcome::kCollision;
+    collisions_moving += m->outcome == Outcome::kCollision && m->collision_moving;
     timeouts += m->outcome == Outcome::kTimeout;
     clearance.push_back(m->min_clearance);
     barn.push_back(m->barn_score);
@@ -114,6 +126,7 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
   const int n = summary.episodes;
   summary.success = summarize_proportion(goals, n, confidence);
   summary.collision = summarize_proportion(collisions, n, confidence);
+  summary.collision_moving = summarize_proportion(collisions_moving, n, confidence);
   summary.timeout = summarize_proportion(timeouts, n, confidence);
   auto stats = [&](const std::vector<double>& values) {
     return summarize_bootstrap(values, confidence, resamples, rng);
@@ -230,6 +243,7 @@ json to_json(const EvalSummary& s) {
   return {{"episodes", s.episodes},
           {"success", to_json(s.success)},
           {"collision", to_json(s.collision)},
+          {"collision_moving", to_json(s.collision_moving)},
           {"timeout", to_json(s.timeout)},
           {"path_steps", to_json(s.path_steps)},
           {"path_length", to_json(s.path_length)},
@@ -246,6 +260,7 @@ json to_json(const EvalSummary& s) {
 
 json to_json(const EpisodeMetrics& m) {
   return {{"outcome", outcome_name(m.outcome)},
+          {"collision_moving", m.collision_moving},
           {"steps", m.steps},
           {"path_length", m.path_length},
           {"duration", m.duration},
@@ -275,7 +290,22 @@ json to_json(const Trajectory& t) {
     omega.push_back(a.omega);
     v.push_back(a.v);
   }
-  return {{"t", time}, {"x", x}, {"y", y}, {"yaw", yaw}, {"omega", omega}, {"v", v}};
+  json out = {{"t", time}, {"x", x}, {"y", y}, {"yaw", yaw}, {"omega", omega}, {"v", v}};
+  // Moving obstacles: per recorded pose, [x, y, yaw] of each (scenario geometry.movers order).
+  const auto movers = static_cast<std::size_t>(t.obstacle_count);
+  if (movers > 0 && t.obstacle_poses.size() == movers * t.poses.size()) {
+    json rows = json::array();
+    for (std::size_t k = 0; k < t.poses.size(); ++k) {
+      json row = json::array();
+      for (std::size_t m = 0; m < movers; ++m) {
+        const Pose2& p = t.obstacle_poses[k * movers + m];
+        row.push_back({p.x, p.y, p.yaw});
+      }
+      rows.push_back(std::move(row));
+    }
+    out["obstacle_poses"] = std::move(rows);
+  }
+  return out;
 }
 
 }  // namespace

@@ -59,14 +59,32 @@ double trajectory_min_clearance(const Scenario& scenario, const Trajectory& traj
   double best = std::numeric_limits<double>::infinity();
   const auto& poses = trajectory.poses;
   const auto& times = trajectory.times;
+  // Moving obstacles: the recorded rows, interpolated between records.
+  const auto movers = static_cast<std::size_t>(trajectory.obstacle_count);
+  const bool recorded = movers > 0 && trajectory.obstacle_poses.size() == movers * poses.size();
+  std::vector<Pose2> between(movers);
+  auto row = [&](std::size_t k) {
+    return recorded ? trajectory.obstacle_poses.data() + k * movers : nullptr;
+  };
+  auto interpolated = [&](std::size_t k, double f) -> const Pose2* {
+    if (!recorded) return nullptr;
+    const Pose2* a = row(k);
+    const Pose2* b = row(k + 1);
+    for (std::size_t m = 0; m < movers; ++m) {
+      between[m] = {a[m].x + f * (b[m].x - a[m].x), a[m].y + f * (b[m].y - a[m].y),
+                    a[m].yaw + f * wrap_angle(b[m].yaw - a[m].yaw)};
+    }
+    return between.data();
+  };
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    best = std::min(best, clearance(scenario, {poses[k].x, poses[k].y}, times[k]));
+    best = std::min(best, clearance(scenario, {poses[k].x, poses[k].y}, times[k], row(k)));
     if (k + 1 == poses.size()) break;
     for (int s = 1; s < substeps; ++s) {
       const double f = static_cast<double>(s) / substeps;
       const Vec2 p{poses[k].x + f * (poses[k + 1].x - poses[k].x),
                    poses[k].y + f * (poses[k + 1].y - poses[k].y)};
-      best = std::min(best, clearance(scenario, p, times[k] + f * (times[k + 1] - times[k])));
+      best = std::min(best, clearance(scenario, p, times[k] + f * (times[k + 1] - times[k]),
+                                      interpolated(k, f)));
     }
   }
   return best - robot_radius;
@@ -90,6 +108,7 @@ EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajector
   SACNAV_DEMAND(trajectory.poses.size() == trajectory.actions.size() + 1);
   EpisodeMetrics m;
   m.outcome = trajectory.outcome;
+  m.collision_moving = trajectory.outcome == Outcome::kCollision && trajectory.collision_moving;
   m.steps = trajectory.steps();
   m.path_length = trajectory_path_length(trajectory.poses);
   m.duration = trajectory.times.back();

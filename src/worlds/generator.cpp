@@ -448,6 +448,111 @@ void draw_rooms(Draft& d, const RoomsConfig& c, Rng& rng) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Moving obstacles.
+
+/// Distance from p to the rectangle [lo, hi], 0 inside.
+double distance_to_rectangle(Vec2 p, Vec2 lo, Vec2 hi) {
+  const double dx = std::max({lo.x - p.x, 0.0, p.x - hi.x});
+  const double dy = std::max({lo.y - p.y, 0.0, p.y - hi.y});
+  return std::hypot(dx, dy);
+}
+
+/// Adds config.count moving obstacles to `s` (static part already solvable). Each motion stays in
+/// a rectangle (a revolving door in its disc) farther than free_radius from start and goal.
+void add_moving_obstacles(Scenario& s, const GeneratorConfig& config, Rng& rng) {
+  const MovingConfig& c = config.moving;
+  const double hw = s.half_width(), hh = s.half_height();
+  const Vec2 start{s.start.x, s.start.y};
+  auto clear_of_zones = [&](Vec2 lo, Vec2 hi) {
+    return distance_to_rectangle(start, lo, hi) > config.free_radius &&
+           distance_to_rectangle(s.goal, lo, hi) > config.free_radius;
+  };
+  const double weights[4] = {c.linear_weight, c.waypoints_weight, c.random_walk_weight,
+                             c.rotate_weight};
+  const double total = weights[0] + weights[1] + weights[2] + weights[3];
+  constexpr int kTries = 500;
+  for (int added = 0; added < c.count; ++added) {
+    bool placed = false;
+    for (int attempt = 0; attempt < kTries && !placed; ++attempt) {
+      double pick = rng.uniform(0.0, total);
+      int type = 0;
+      while (type < 3 && pick >= weights[type]) pick -= weights[type++];
+      while (weights[type] <= 0.0) type = (type + 3) % 4;
+      Obstacle o;
+      if (type == 3) {
+        // Revolving door: a thin box turning about its centre; its disc keeps off the zones.
+        const double length = round_micro(rng.uniform(c.door_min, c.door_max));
+        const double thickness = 0.08;
+        const double reach = std::hypot(0.5 * length, 0.5 * thickness);
+        if (hw - reach <= -(hw - reach) || hh - reach <= -(hh - reach)) continue;
+        const Vec2 centre = round_micro(
+            Vec2{rng.uniform(-hw + reach, hw - reach), rng.uniform(-hh + reach, hh - reach)});
+        const Vec2 lo{centre.x - reach, centre.y - reach}, hi{centre.x + reach, centre.y + reach};
+        if (!clear_of_zones(lo, hi)) continue;
+        o = make_box(centre, length, thickness, round_micro(rng.uniform(-kPi, kPi)));
+        o.motion.type = Motion::Type::kRotate;
+        const double rate = rng.uniform(c.yaw_rate_min, c.yaw_rate_max);
+        o.motion.yaw_rate = round_micro(rng.uniform(0.0, 1.0) < 0.5 ? -rate : rate);
+      } else {
+        // A circle moving inside a rectangular region of the arena.
+        const double width = std::min(rng.uniform(c.region_min, c.region_max), 2.0 * hw);
+        const double height = std::min(rng.uniform(c.region_min, c.region_max), 2.0 * hh);
+        const Vec2 lo = round_micro(
+            Vec2{rng.uniform(-hw, hw - width), rng.uniform(-hh, hh - height)});
+        const Vec2 hi = round_micro(Vec2{lo.x + width, lo.y + height});
+        const double radius = round_micro(rng.uniform(c.radius_min, c.radius_max));
+        if (!(hi.x - lo.x > 2.0 * radius + 0.01 && hi.y - lo.y > 2.0 * radius + 0.01)) continue;
+        if (hi.x > hw || hi.y > hh || !clear_of_zones(lo, hi)) continue;
+        auto inside = [&] {
+          return round_micro(Vec2{rng.uniform(lo.x + radius, hi.x - radius),
+                                  rng.uniform(lo.y + radius, hi.y - radius)});
+        };
+        o = make_circle(inside(), radius);
+        const double speed = rng.uniform(c.speed_min, c.speed_max);
+        if (type == 0) {
+          const double heading = rng.uniform(-kPi, kPi);
+          o.motion.type = Motion::Type::kLinear;
+          o.motion.velocity = round_micro(Vec2{speed * std::cos(heading), speed * std::sin(heading)});
+          o.motion.has_region = true;
+          o.motion.region_min = lo;
+          o.motion.region_max = hi;
+        } else if (type == 1) {
+          o.motion.type = Motion::Type::kWaypoints;
+          const int points = 1 + static_cast<int>(rng.below(3));
+          for (int k = 0; k < points; ++k) o.motion.points.push_back(inside());
+          o.motion.speed = round_micro(speed);
+          o.motion.ping_pong = rng.uniform(0.0, 1.0) < 0.5;
+          o.motion.pause = round_micro(rng.uniform(0.0, 1.0));
+        } else {
+          o.motion.type = Motion::Type::kRandomWalk;
+          o.motion.speed_min = round_micro(c.speed_min);
+          o.motion.speed_max = round_micro(speed);
+          const double turn = rng.uniform(0.3, 1.5);
+          o.motion.turn_rate_min = round_micro(-turn);
+          o.motion.turn_rate_max = round_micro(turn);
+          o.motion.change_interval = 1.0;
+          o.motion.has_region = true;
+          o.motion.region_min = lo;
+          o.motion.region_max = hi;
+        }
+      }
+      s.obstacles.push_back(o);
+      try {
+        validate_scenario(s);
+        placed = true;
+      } catch (const InputError&) {
+        s.obstacles.pop_back();  // e.g. a zero-length waypoint path: draw again
+      }
+    }
+    if (!placed) {
+      throw InputError("generator: moving.count = " + std::to_string(c.count) + ": no room for " +
+                       "moving obstacle " + std::to_string(added + 1) + " off the start and goal " +
+                       "zones in " + std::to_string(kTries) + " tries (" + s.name + ")");
+    }
+  }
+}
+
 const char* difficulty_key(const std::string& family) {
   if (family == "cellular") return "cellular.fill_max";
   if (family == "clutter") return "clutter.density";
@@ -636,6 +741,34 @@ void validate_generator_config(const GeneratorConfig& g, const std::string& sour
   require_range(source, "rooms.door_max", m.door_max, m.door_min, 100.0);
   require_range(source, "rooms.extra_door_probability", m.extra_door_probability, 0.0, 1.0);
   require_range(source, "rooms.clutter_density", m.clutter_density, 0.0, 0.6);
+
+  const MovingConfig& v = g.moving;
+  require_range(source, "moving.count", v.count, 0, 1000);
+  require_range(source, "moving.speed_min", v.speed_min, 0.0, 10.0);
+  require_range(source, "moving.speed_max", v.speed_max, v.speed_min, 10.0);
+  require_positive(source, "moving.radius_min", v.radius_min, 10.0);
+  require_range(source, "moving.radius_max", v.radius_max, v.radius_min, 10.0);
+  require_positive(source, "moving.region_min", v.region_min, 1000.0);
+  require_range(source, "moving.region_max", v.region_max, v.region_min, 1000.0);
+  if (!(v.region_min > 2.0 * v.radius_max)) {
+    bad(source, "moving.region_min", v.region_min, "must be larger than 2 * moving.radius_max");
+  }
+  require_positive(source, "moving.door_min", v.door_min, 100.0);
+  require_range(source, "moving.door_max", v.door_max, v.door_min, 100.0);
+  require_range(source, "moving.yaw_rate_min", v.yaw_rate_min, 0.0, 20.0);
+  require_range(source, "moving.yaw_rate_max", v.yaw_rate_max, v.yaw_rate_min, 20.0);
+  if (v.yaw_rate_max * 0.5 * std::hypot(v.door_max, 0.08) > 10.0) {
+    bad(source, "moving.yaw_rate_max", v.yaw_rate_max, "the door's tips would exceed 10 m/s");
+  }
+  for (const auto& [key, value] : {std::pair{"moving.linear_weight", v.linear_weight},
+                                   {"moving.waypoints_weight", v.waypoints_weight},
+                                   {"moving.random_walk_weight", v.random_walk_weight},
+                                   {"moving.rotate_weight", v.rotate_weight}}) {
+    require_range(source, key, value, 0.0, 1e6);
+  }
+  if (!(v.linear_weight + v.waypoints_weight + v.random_walk_weight + v.rotate_weight > 0.0)) {
+    bad(source, "moving.linear_weight", v.linear_weight, "the motion weights must not all be 0");
+  }
   // Every room must hold a free zone and a door.
   const double room_w = m.width / m.columns_max * 0.7, room_h = m.height / m.rows_max * 0.7;
   if (room_w < 2.0 * (g.free_radius + m.wall_thickness) || room_w < m.door_max + 0.3) {
@@ -717,6 +850,13 @@ Scenario generate(const GeneratorConfig& config, std::uint64_t seed, WorldStats*
     const double steps = config.time_factor * path.length / (s.robot.v_max * s.sim.dt);
     s.max_steps = std::max(config.min_steps, static_cast<int>(std::ceil(steps)));
     if (stats != nullptr) *stats = stats_with_path(s, path);
+    if (config.moving.count > 0) {
+      // Moving obstacles from a stream of their own ("moving"), after the static world.
+      Rng moving(seed ^ 0x6d6f76696e67ULL);
+      add_moving_obstacles(s, config, moving);
+      s.compile();
+      if (stats != nullptr) stats->obstacles = static_cast<int>(s.obstacles.size());
+    }
     return s;
   }
   const std::string key = difficulty_key(family);

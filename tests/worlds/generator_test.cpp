@@ -250,3 +250,87 @@ TEST(Generator, RobotRadiusIsHonoured) {
 
 }  // namespace
 }  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+// Moving obstacles (--moving K).
+
+TEST(GeneratorMoving, AddsKMoversAndKeepsTheStaticWorld) {
+  for (const std::string family : {"cellular", "clutter", "traps", "rooms", "mixed"}) {
+    for (std::uint64_t seed : {950000u, 950001u, 950002u}) {
+      GeneratorConfig c = small_config(family);
+      const Scenario plain = generate_world(c, seed);
+      c.moving.count = 5;
+      const Scenario moving = generate_world(c, seed);
+      EXPECT_EQ(moving.name, plain.name);
+      ASSERT_EQ(moving.geometry.movers.size(), 5u) << family << " " << seed;
+      ASSERT_EQ(moving.obstacles.size(), plain.obstacles.size() + 5);
+      // The static part is the world the seed gives without movers.
+      Scenario static_part = moving;
+      static_part.obstacles.resize(plain.obstacles.size());
+      static_part.compile();
+      EXPECT_EQ(scenario_to_yaml(static_part), scenario_to_yaml(plain)) << family << " " << seed;
+      EXPECT_EQ(moving.max_steps, plain.max_steps);
+      // Same seed, same movers; the file reproduces them.
+      EXPECT_EQ(scenario_to_yaml(moving), scenario_to_yaml(generate_world(c, seed)));
+      const Scenario back = parse_scenario(scenario_to_yaml(moving), "roundtrip");
+      EXPECT_EQ(scenario_to_yaml(back), scenario_to_yaml(moving));
+    }
+  }
+}
+
+TEST(GeneratorMoving, StartAndGoalStayFreeOfEverySweptRegion) {
+  std::set<Motion::Type> types;
+  for (const std::string family : {"cellular", "clutter", "traps", "rooms"}) {
+    for (std::uint64_t seed = 950100; seed < 950106; ++seed) {
+      GeneratorConfig c = small_config(family);
+      c.moving.count = 6;
+      const Scenario s = generate_world(c, seed);
+      const Vec2 start{s.start.x, s.start.y};
+      // Run the movers for 60 s (random walks seeded as an episode would): never within the
+      // free radius of start or goal.
+      SimState st;
+      Rng rng(seed);
+      reset_state(s, st, s.start, rng);
+      EXPECT_FALSE(st.collided) << s.name;
+      for (int i = 0; i < 600; ++i) {
+        for (std::size_t k = 0; k < s.geometry.movers.size(); ++k) {
+          const Obstacle shape = mover_shape_at(s, k, st.obstacle_poses[k]);
+          const bool near_start = shape.kind == Obstacle::Kind::kCircle
+                                      ? disc_touches_circle(start, c.free_radius, shape.circle)
+                                      : disc_touches_polygon(start, c.free_radius, shape.polygon);
+          const bool near_goal = shape.kind == Obstacle::Kind::kCircle
+                                     ? disc_touches_circle(s.goal, c.free_radius, shape.circle)
+                                     : disc_touches_polygon(s.goal, c.free_radius, shape.polygon);
+          ASSERT_FALSE(near_start || near_goal) << s.name << " mover " << k << " at step " << i;
+        }
+        advance_obstacles(s, st);
+      }
+      for (const MoverGeometry& m : s.geometry.movers) types.insert(m.type);
+      // Solvable on the static part.
+      const ShortestPathGraph graph(s, s.robot.radius, 0.0);
+      EXPECT_TRUE(graph.find(start, s.goal).found) << s.name;
+    }
+  }
+  EXPECT_EQ(types.size(), 4u);  // every motion type occurs
+}
+
+TEST(GeneratorMoving, BadMovingParametersAreRejected) {
+  for (const std::string assignment :
+       {"moving.count=-1", "moving.speed_max=0.05", "moving.radius_min=0", "moving.region_min=0.3",
+        "moving.yaw_rate_max=30"}) {
+    GeneratorConfig c;
+    try {
+      set_generator_parameter(c, assignment);
+      validate_generator_config(c, "generator");
+      ADD_FAILURE() << assignment << " accepted";
+    } catch (const InputError& e) {
+      const std::string key = assignment.substr(0, assignment.find('='));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sacnav

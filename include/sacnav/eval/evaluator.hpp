@@ -59,6 +59,7 @@ struct EvalSummary {
   int episodes{0};
   ProportionSummary success;    ///< outcome = goal
   ProportionSummary collision;  ///< outcome = collision
+  ProportionSummary collision_moving;  ///< collision involving a moving obstacle (a subset)
   ProportionSummary timeout;    ///< outcome = timeout
   // Over successful episodes only:
   SampleSummary path_steps;             ///< steps

@@ -16,6 +16,11 @@ struct Trajectory {
   std::vector<double> times;    ///< seconds since reset; times[0] = 0
   Vec2 goal;                    ///< metres
   Outcome outcome{Outcome::kRunning};
+  bool collision_moving{false};  ///< outcome = collision, with a moving obstacle involved
+  /// Scenes with moving obstacles: their poses (geometry.movers order) at each entry of `poses`,
+  /// poses.size() rows of obstacle_count entries; empty for static scenes.
+  std::vector<Pose2> obstacle_poses;
+  int obstacle_count{0};
 
   int steps() const { return static_cast<int>(actions.size()); }
 };
@@ -33,6 +38,7 @@ struct MetricsReference {
 
 struct EpisodeMetrics {
   Outcome outcome{Outcome::kRunning};
+  bool collision_moving{false};  ///< a collision involving a moving obstacle (SimState)
   int steps{0};             ///< control steps until the end (path steps when outcome = goal)
   double path_length{0.0};  ///< metres travelled by the centre (arc-exact per step)
   double duration{0.0};     ///< seconds from reset to the end (time to goal on success)
@@ -69,6 +75,7 @@ Smoothness action_smoothness(const std::vector<Action>& actions, double dt);
 /// Smallest distance from the robot's surface (a disc of `robot_radius`) to any obstacle active
 /// at the sample's time or wall, metres, over the poses and `substeps` - 1 linearly interpolated
 /// points between consecutive poses. Negative values (down to -robot_radius) mean overlap.
+/// Moving obstacles are where the trajectory recorded them (interpolated between records).
 double trajectory_min_clearance(const Scenario& scenario, const Trajectory& trajectory,
                                 double robot_radius, int substeps);
 

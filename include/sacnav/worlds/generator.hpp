@@ -123,6 +123,47 @@ struct RoomsConfig {
   }
 };
 
+/// Moving obstacles added to a world (`sacnav scenario generate --moving K`), after the static
+/// world is drawn and found solvable: each gets a random motion (linear with bounce, waypoints,
+/// random walk, or a revolving door) inside a rectangular region that keeps off the free zones
+/// around start and goal, so they are free at t = 0 and never swept. Drawn from a stream of their
+/// own: the static part of the world is the one the same seed gives without movers.
+struct MovingConfig {
+  int count{0};                  ///< moving obstacles per world (0 = a static world)
+  double speed_min{0.1};         ///< m/s
+  double speed_max{0.5};         ///< m/s
+  double radius_min{0.10};       ///< metres, moving circles
+  double radius_max{0.25};       ///< metres
+  double region_min{1.0};        ///< metres, side of a motion's region, drawn per obstacle
+  double region_max{3.0};        ///< metres
+  double door_min{0.6};          ///< metres, revolving door length
+  double door_max{1.2};          ///< metres
+  double yaw_rate_min{0.3};      ///< rad/s, revolving door (either sense)
+  double yaw_rate_max{1.0};      ///< rad/s
+  double linear_weight{0.3};     ///< relative frequency of linear bouncing motion
+  double waypoints_weight{0.3};  ///< relative frequency of waypoint paths
+  double random_walk_weight{0.25};  ///< relative frequency of random walks
+  double rotate_weight{0.15};    ///< relative frequency of revolving doors
+
+  void visit(FieldVisitor& v) {
+    v.field("count", count, "obstacles");
+    v.field("speed_min", speed_min, "m/s");
+    v.field("speed_max", speed_max, "m/s");
+    v.field("radius_min", radius_min, "m");
+    v.field("radius_max", radius_max, "m");
+    v.field("region_min", region_min, "m");
+    v.field("region_max", region_max, "m");
+    v.field("door_min", door_min, "m");
+    v.field("door_max", door_max, "m");
+    v.field("yaw_rate_min", yaw_rate_min, "rad/s");
+    v.field("yaw_rate_max", yaw_rate_max, "rad/s");
+    v.field("linear_weight", linear_weight, "weight");
+    v.field("waypoints_weight", waypoints_weight, "weight");
+    v.field("random_walk_weight", random_walk_weight, "weight");
+    v.field("rotate_weight", rotate_weight, "weight");
+  }
+};
+
 /// Everything that defines a family of worlds; with a seed it defines one world.
 struct GeneratorConfig {
   std::string family{"cellular"};  ///< cellular, clutter, traps, rooms or mixed
@@ -137,6 +178,7 @@ struct GeneratorConfig {
   ClutterConfig clutter;
   TrapsConfig traps;
   RoomsConfig rooms;
+  MovingConfig moving;
 
   void visit(FieldVisitor& v) {
     v.choice("family", family, {"cellular", "clutter", "traps", "rooms", "mixed"});
@@ -151,6 +193,7 @@ struct GeneratorConfig {
     v.section("clutter", clutter);
     v.section("traps", traps);
     v.section("rooms", rooms);
+    v.section("moving", moving);
   }
 };
 
