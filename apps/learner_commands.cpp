@@ -215,6 +215,15 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
   options.commit = sacnav_build_commit();
   options.version = SACNAV_VERSION;
   options.resume = !args.resume.empty();
+  // Testing hook (tests/apps/learner_cli_test.cpp): a NaN in one update's batch.
+  if (const char* nan_at = std::getenv("SACNAV_TESTING_NAN_AT_UPDATE")) {
+    char* end = nullptr;
+    options.nan_at_update = std::strtoll(nan_at, &end, 10);
+    if (end == nan_at || *end != '\0' || options.nan_at_update < 1) {
+      throw InputError(std::string("environment variable SACNAV_TESTING_NAN_AT_UPDATE = '") +
+                       nan_at + "': expected an update number >= 1");
+    }
+  }
   const long long total = config.episodes > 0 ? config.episodes : config.steps;
   auto bar = std::make_shared<ProgressBar>(config.algo + " " + config.env, total);
   if (!args.quiet) {

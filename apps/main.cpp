@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   } catch (const sacnav::InputError& e) {
     std::fprintf(stderr, "sacnav: error: %s\n", e.what());
     return 2;
+  } catch (const sacnav::NumericalError& e) {
+    std::fprintf(stderr, "sacnav: numerical error: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sacnav: internal failure: %s\n", e.what());
     return 1;

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -124,6 +125,58 @@ TEST(LearnerCli, KilledEpPerSacRunResumesReproducibly) {
   const auto r = run("train --resume " + dir + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(rows_without_wall_time(dir), rows_without_wall_time(ref));
+}
+
+// The checkpoint without its wall-time field (offset 40) and its checksum, the only bytes that
+// depend on the clock (as in tests/rl/trainer_test.cpp).
+std::string checkpoint_without_clock(const std::string& dir) {
+  std::string b = slurp(dir + "/checkpoint/state.bin");
+  if (b.size() < 56) return b;
+  std::fill(b.begin() + 40, b.begin() + 48, '\0');
+  b.resize(b.size() - 8);
+  return b;
+}
+
+// A NaN during training (a NaN reward in the batch of update 350: updates start once the replay
+// holds a 256-row batch, so update 350 is at step 605, in episode 4 of 200 steps): exit 1 naming
+// the problem and the last checkpoint, which is the one of episode 3, untouched by the failed step; resumed without the fault, the run writes the rows,
+// checkpoint and policy bytes of a run that never failed.
+TEST(LearnerCli, NanDuringTrainingExits1AndTheLastCheckpointResumes) {
+  const std::string args = "train --algo sac " + kTiny + " --episodes 5 --checkpoint-every 1";
+  const std::string ref = temp("nan_reference");
+  ASSERT_EQ(run(args + " --out " + ref).code, 0);
+
+  const std::string dir = temp("nan");
+  ASSERT_EQ(::setenv("SACNAV_TESTING_NAN_AT_UPDATE", "350", 1), 0);
+  const auto failed = run(args + " --out " + dir);
+  ::unsetenv("SACNAV_TESTING_NAN_AT_UPDATE");
+  EXPECT_EQ(failed.code, 1) << failed.err;
+  EXPECT_NE(failed.err.find("numerical error"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("non-finite"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find("episode 4"), std::string::npos) << failed.err;
+  EXPECT_NE(failed.err.find(dir + "/checkpoint/state.bin"), std::string::npos) << failed.err;
+  EXPECT_FALSE(exists(dir + "/eval.json"));
+  // Three finished episodes, as in the checkpoint.
+  std::stringstream rows(slurp(dir + "/episodes.csv"));
+  std::string line;
+  int count = -1;  // the header
+  while (std::getline(rows, line)) ++count;
+  EXPECT_EQ(count, 3);
+
+  const auto resumed = run("train --resume " + dir + " --quiet");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(rows_without_wall_time(dir), rows_without_wall_time(ref));
+  const std::string a = checkpoint_without_clock(ref), b = checkpoint_without_clock(dir);
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "checkpoint bytes differ";
+  EXPECT_EQ(slurp(dir + "/policy.sacnav"), slurp(ref + "/policy.sacnav"));
+
+  // A malformed hook value is bad input.
+  ASSERT_EQ(::setenv("SACNAV_TESTING_NAN_AT_UPDATE", "soon", 1), 0);
+  const auto bad = run(args + " --out " + temp("nan_bad"));
+  ::unsetenv("SACNAV_TESTING_NAN_AT_UPDATE");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("SACNAV_TESTING_NAN_AT_UPDATE"), std::string::npos) << bad.err;
 }
 
 TEST(LearnerCli, BenchLearnerPrintsOneJsonObject) {

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <deque>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -356,6 +357,9 @@ class Run {
       replay_->sample(batch_, sample_rng_, budget_fraction());
       const bool actor_batch = replay_->samples_actor_batch();
       if (actor_batch) replay_->sample_actor(actor_batch_, sample_rng_);
+      if (options_.nan_at_update > 0 && agent_->updates() + 1 == options_.nan_at_update) {
+        batch_.reward[0] = std::numeric_limits<float>::quiet_NaN();  // TrainOptions hook
+      }
       UpdateStats u;
       try {
         u = actor_batch ? agent_->update(batch_, actor_batch_, update_rng_)

@@ -64,6 +64,11 @@ struct TrainOptions {
   bool resume{false};
   std::function<void(const TrainProgress&)> on_episode;
   bool handle_signals{true};  ///< SIGINT/SIGTERM: checkpoint and stop
+  /// Testing hook: the gradient step with this 1-based number (counted over the whole run,
+  /// resumed parts included) gets a NaN reward in its first batch row, so the agent's own
+  /// non-finite check fires as it would on corrupted data (0 = never). `sacnav train` sets it
+  /// from the environment variable SACNAV_TESTING_NAN_AT_UPDATE.
+  std::int64_t nan_at_update{0};
 };
 
 enum class TrainStatus { kFinished, kInterrupted };
