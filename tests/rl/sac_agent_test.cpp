@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "rl/agents/sac_agent_testing.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
+#include "sacnav/rl/replay/prioritized_replay.hpp"
 
 namespace sacnav {
 namespace {
@@ -67,6 +69,129 @@ TEST(SacAgent, UpdateReportsFiniteStatsAndPerSampleTerms) {
   // Terminal rows do not bootstrap: y = r.
   EXPECT_NEAR(agent.per_sample().target[0], b.reward[0], 1e-5);
   EXPECT_GT(agent.update_flops(), 0.0);
+}
+
+// Double-precision forward of one MLP stored as SacAgentTesting::parameters lays it out (per
+// layer: weights [in][out], then bias; ReLU between layers), reading from `at` and advancing it.
+std::vector<double> mlp_forward(const std::vector<float>& flat, std::size_t& at,
+                                const std::vector<int>& sizes, const std::vector<double>& input) {
+  std::vector<double> x = input;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    const int in = sizes[l], out = sizes[l + 1];
+    const std::size_t bias = at + std::size_t(in) * std::size_t(out);
+    std::vector<double> y(std::size_t(out), 0.0);
+    for (int j = 0; j < out; ++j) {
+      double sum = flat[bias + std::size_t(j)];
+      for (int i = 0; i < in; ++i) sum += x[std::size_t(i)] * flat[at + std::size_t(i * out + j)];
+      y[std::size_t(j)] = l + 2 < sizes.size() ? std::max(0.0, sum) : sum;
+    }
+    at = bias + std::size_t(out);
+    x = y;
+  }
+  return x;
+}
+
+// min over the twin networks stored back to back in `flat` of Q(obs, action).
+double min_twin_q(const std::vector<float>& flat, const std::vector<int>& sizes, const float* obs,
+                  int obs_dim, const std::vector<double>& action) {
+  std::vector<double> input(obs, obs + obs_dim);
+  input.insert(input.end(), action.begin(), action.end());
+  std::size_t at = 0;
+  const double q1 = mlp_forward(flat, at, sizes, input)[0];
+  const double q2 = mlp_forward(flat, at, sizes, input)[0];
+  EXPECT_EQ(at, flat.size());
+  return std::min(q1, q2);
+}
+
+// The per-sample terms the composite priority is built from (docs/ALGORITHMS.md), recomputed
+// from the networks' parameters before the step in double precision: the tanh-Gaussian actions
+// from the same standard-normal draws (rows [next_obs; obs]), y from the target critics, TD(Q) from
+// the critics at the stored pair, TD(Q') = min_j Q'_j(s, a) - y, the actor term
+// alpha log pi(a~|s) - min_j Q_j(s, a~), and from them TD(pi) as td_priority forms it.
+TEST(SacAgent, PerSampleTermsMatchAnIndependentForward) {
+  constexpr int kObs = 5, kAct = 2, kB = 8;
+  Rng rng(31);
+  SacConfig c = small_config();
+  c.target_q_on_batch = true;
+  SacAgent agent(kObs, kAct, c, rng);
+  // Move the critics away from their targets first, so TD(Q') differs from TD(Q).
+  for (int k = 0; k < 3; ++k) {
+    Batch warm = random_batch(kB, kObs, kAct, rng);
+    agent.update(warm, rng);
+  }
+  const Batch b = random_batch(kB, kObs, kAct, rng);
+  const auto actor = SacAgentTesting::parameters(agent, SacAgentTesting::Net::kActor);
+  const auto critic = SacAgentTesting::parameters(agent, SacAgentTesting::Net::kCritic);
+  const auto target = SacAgentTesting::parameters(agent, SacAgentTesting::Net::kTarget);
+  const double alpha = agent.alpha();
+  Rng noise(17);
+  Rng draws = noise;
+  const UpdateStats stats = agent.update(b, noise);
+  EXPECT_DOUBLE_EQ(stats.alpha, alpha);
+  const PerSampleTerms& t = agent.per_sample();
+
+  std::vector<double> eps(2 * kB * kAct);
+  for (double& e : eps) e = draws.normal();
+  const std::vector<int> actor_sizes = {kObs, 16, 16, 2 * kAct};
+  const std::vector<int> critic_sizes = {kObs + kAct, 16, 16, 1};
+  // Row r of [next_obs; obs]: the squashed action and its log-probability.
+  auto policy = [&](const float* obs, int row, std::vector<double>& action) {
+    std::size_t at = 0;
+    const std::vector<double> out =
+        mlp_forward(actor, at, actor_sizes, std::vector<double>(obs, obs + kObs));
+    double log_prob = -0.5 * std::log(2.0 * M_PI) * kAct;
+    action.assign(kAct, 0.0);
+    for (int j = 0; j < kAct; ++j) {
+      const double log_std = std::clamp(out[std::size_t(kAct + j)], c.log_std_min, c.log_std_max);
+      const double e = eps[std::size_t(row * kAct + j)];
+      const double u = out[std::size_t(j)] + std::exp(log_std) * e;
+      action[std::size_t(j)] = std::tanh(u);
+      log_prob += -0.5 * e * e - log_std - std::log(1.0 - std::tanh(u) * std::tanh(u));
+    }
+    return log_prob;
+  };
+  TdPriorityConfig composite;
+  composite.mode = "composite";
+  for (int i = 0; i < kB; ++i) {
+    const float* obs = b.obs.data() + i * kObs;
+    const float* next = b.next_obs.data() + i * kObs;
+    std::vector<double> a_next, a_pi;
+    const double log_prob_next = policy(next, i, a_next);
+    const double log_prob_pi = policy(obs, kB + i, a_pi);
+    const std::vector<double> stored(b.action.begin() + i * kAct,
+                                     b.action.begin() + (i + 1) * kAct);
+    const double y = b.reward[i] + c.gamma * (1.0 - b.terminal[i]) *
+                                       (min_twin_q(target, critic_sizes, next, kObs, a_next) -
+                                        alpha * log_prob_next);
+    std::vector<double> input(obs, obs + kObs);
+    input.insert(input.end(), stored.begin(), stored.end());
+    std::size_t at = 0;
+    const double q1 = mlp_forward(critic, at, critic_sizes, input)[0];
+    const double q2 = mlp_forward(critic, at, critic_sizes, input)[0];
+    const double td_target = min_twin_q(target, critic_sizes, obs, kObs, stored) - y;
+    const double actor_term = alpha * log_prob_pi - min_twin_q(critic, critic_sizes, obs, kObs, a_pi);
+    const double tolerance = 1e-4 * (1.0 + std::abs(y));
+    EXPECT_NEAR(t.target[i], y, tolerance) << i;
+    EXPECT_NEAR(t.td_q1[i], q1 - y, tolerance) << i;
+    EXPECT_NEAR(t.td_q2[i], q2 - y, tolerance) << i;
+    EXPECT_NEAR(t.td_target[i], td_target, tolerance) << "TD(Q') row " << i;
+    EXPECT_NEAR(t.log_prob[i], log_prob_pi, 1e-3 * (1.0 + std::abs(log_prob_pi))) << i;
+    EXPECT_NEAR(t.actor_term[i], actor_term, 1e-3 * (1.0 + std::abs(actor_term))) << i;
+    // The composite priority of this row from the reference terms.
+    const double td_pi = -actor_term - std::min(q1, q2);
+    const double expected = composite.eta * 0.5 * (std::abs(q1 - y) + std::abs(q2 - y)) +
+                            composite.sigma * std::abs(td_target) + composite.phi * std::abs(td_pi);
+    const TdTerms row{&t.td_q1[i], &t.td_q2[i], &t.target[i], &t.td_target[i], &t.actor_term[i]};
+    float delta = 0.0f;
+    td_priority(row, 1, composite, &delta);
+    EXPECT_NEAR(delta, expected, 2e-3 * (1.0 + expected)) << i;
+  }
+  // TD(Q') is a term of its own: the critics moved, their targets lag.
+  double differs = 0.0;
+  for (int i = 0; i < kB; ++i) {
+    differs = std::max(differs, double(std::abs(t.td_target[i] - std::min(t.td_q1[i], t.td_q2[i]))));
+  }
+  EXPECT_GT(differs, 1e-4);
 }
 
 TEST(SacAgent, LogProbMatchesNumericDensityOfSquashedGaussian) {

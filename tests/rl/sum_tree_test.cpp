@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -124,6 +125,92 @@ TEST(SumTree, FindNeverReturnsAZeroLeaf) {
   EXPECT_GT(leaves[std::size_t(tree.find(0.0))], 0.0);
   EXPECT_GT(leaves[std::size_t(tree.find(std::nextafter(tree.total(), 0.0)))], 0.0);
   EXPECT_GT(leaves[std::size_t(tree.find(tree.total()))], 0.0);
+}
+
+// The leaf a brute-force prefix scan gives for `mass`: the first leaf whose cumulative range
+// [prefix[i], prefix[i + 1]) holds it (zero leaves have empty ranges); a mass at or past the end
+// gives the last positive leaf. `prefix` has leaves + 1 entries, prefix[0] = 0.
+std::int64_t scan_leaf(const std::vector<double>& prefix, double mass) {
+  const auto n = std::int64_t(prefix.size()) - 1;
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (mass < prefix[std::size_t(i + 1)]) return i;
+  }
+  std::int64_t last = n - 1;
+  while (last > 0 && prefix[std::size_t(last + 1)] == prefix[std::size_t(last)]) --last;
+  return last;
+}
+
+// The same answer by binary search over the scanned prefix sums (for trees too large to scan
+// once per query).
+std::int64_t bisect_leaf(const std::vector<double>& prefix, double mass) {
+  const auto end = std::upper_bound(prefix.begin() + 1, prefix.end(), mass);
+  if (end == prefix.end()) return scan_leaf(prefix, prefix.back());
+  return std::int64_t(end - prefix.begin()) - 1;
+}
+
+// Integer priorities (many zeros) keep every sum exact, in the tree and in the scan, so find()
+// must agree with the brute force exactly, on 1e5 random masses and on every range boundary.
+TEST(SumTree, FindAgreesWithABruteForcePrefixScan) {
+  for (const std::int64_t n : {std::int64_t(1), std::int64_t(9), std::int64_t(4097),
+                               std::int64_t(100003)}) {
+    SumTree tree(n);
+    Rng rng(std::uint64_t(77 + n));
+    std::vector<double> prefix(std::size_t(n) + 1, 0.0);
+    for (std::int64_t i = 0; i < n; ++i) {
+      // Leaf 1 always positive (a non-empty tree), 40 % zeros elsewhere.
+      const bool zero = i != 1 % n && rng.uniform() < 0.4;
+      const double p = zero ? 0.0 : double(1 + rng.below(1000));
+      tree.set(i, p);
+      prefix[std::size_t(i + 1)] = prefix[std::size_t(i)] + p;
+    }
+    ASSERT_EQ(tree.total(), prefix.back()) << "n " << n;
+    const bool small = n <= 5000;  // scan per query; larger trees bisect the scanned sums
+    std::vector<double> masses;
+    for (int k = 0; k < 100000; ++k) masses.push_back(rng.uniform() * tree.total());
+    for (std::int64_t i = 0; i <= std::min<std::int64_t>(n, 20000); ++i) {
+      masses.push_back(prefix[std::size_t(i)]);  // every boundary (up to 2e4 of them)
+    }
+    masses.push_back(std::nextafter(tree.total(), 0.0));
+    masses.push_back(tree.total());
+    std::vector<std::int64_t> many(masses.size());
+    tree.find_many(masses.data(), many.data(), int(masses.size()));
+    for (std::size_t k = 0; k < masses.size(); ++k) {
+      const std::int64_t expected =
+          small ? scan_leaf(prefix, masses[k]) : bisect_leaf(prefix, masses[k]);
+      ASSERT_EQ(tree.find(masses[k]), expected) << "n " << n << " mass " << masses[k];
+      ASSERT_EQ(many[k], expected) << "n " << n << " mass " << masses[k];
+    }
+  }
+}
+
+// Real-valued priorities: sums round differently in the tree and in a left-to-right scan, so
+// the leaf found must own the mass up to that rounding, and never be a zero leaf.
+TEST(SumTree, FindOwnsTheMassUpToRoundingForRealPriorities) {
+  const std::int64_t n = 100000;
+  SumTree tree(n);
+  Rng rng(5);
+  std::vector<double> leaves(static_cast<std::size_t>(n), 0.0);
+  std::vector<double> prefix(static_cast<std::size_t>(n) + 1, 0.0);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double u = rng.uniform();
+    leaves[std::size_t(i)] = u < 0.3 ? 0.0 : (u < 0.4 ? 1e-6 * rng.uniform() : rng.uniform());
+    tree.set(i, leaves[std::size_t(i)]);
+    prefix[std::size_t(i + 1)] = prefix[std::size_t(i)] + leaves[std::size_t(i)];
+  }
+  const double tolerance = 1e-9 * tree.total();
+  for (int k = 0; k < 100000; ++k) {
+    const double mass = rng.uniform() * tree.total();
+    const std::int64_t leaf = tree.find(mass);
+    ASSERT_GT(leaves[std::size_t(leaf)], 0.0) << mass;
+    ASSERT_LE(prefix[std::size_t(leaf)], mass + tolerance) << "leaf " << leaf;
+    ASSERT_GT(prefix[std::size_t(leaf + 1)], mass - tolerance) << "leaf " << leaf;
+    const std::int64_t expected = bisect_leaf(prefix, mass);
+    // Away from a boundary (farther than the rounding), the leaf is the brute force's exactly.
+    if (std::min(mass - prefix[std::size_t(expected)], prefix[std::size_t(expected + 1)] - mass) >
+        tolerance) {
+      ASSERT_EQ(leaf, expected) << mass;
+    }
+  }
 }
 
 TEST(SumTree, FindManyMatchesFind) {

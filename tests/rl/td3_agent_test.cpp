@@ -68,6 +68,60 @@ TEST(AlgorithmRegistry, RoutesToTheAgentAndReplayOfTheName) {
   EXPECT_FALSE(make_replay(small("per-td3"), 3, 1, "x")->needs_target_q_on_batch());
 }
 
+// The registry's replay forms delta from the per-sample terms as its name says: the critic TD
+// error for the uniform and per- presets and for td_priority.mode critic, the composite of Eq. 10
+// for ep-per- (both agents). Checked through the mean delta the replay logs, against the formulas
+// of docs/ALGORITHMS.md evaluated here.
+TEST(AlgorithmRegistry, ReplayRoutesToTheCompositeOrTheCriticPriority) {
+  struct Case {
+    std::string algo;
+    std::string mode;  // td_priority.mode ("" = the preset)
+    bool composite;
+  };
+  const Case cases[] = {{"sac", "", false},        {"per-sac", "", false},
+                        {"ep-per-sac", "", true},  {"ep-per-sac", "critic", false},
+                        {"per-td3", "", false},    {"ep-per-td3", "", true},
+                        {"per-sac", "composite", true}};
+  for (const Case& k : cases) {
+    TrainConfig c = small(k.algo);
+    if (!k.mode.empty()) c.replay.td_priority.mode = k.mode;
+    auto replay = make_replay(c, 3, 1, "x");
+    Rng rng(8);
+    float obs[3] = {0.1f, 0.2f, 0.3f}, action[1] = {0.0f};
+    for (int i = 0; i < 40; ++i) replay->add(obs, action, float(rng.uniform(-2.0, 2.0)), obs, false);
+    Batch batch(8, 3, 1);
+    replay->sample(batch, rng, 0.0);
+    // Known terms per row: Q1 - y = r, Q2 - y = -2r, y = 1, min Q'(s, a) - y = 0.5 + r, actor term -3.
+    std::vector<float> q1(8), q2(8), y(8, 1.0f), q_target(8), actor(8, -3.0f);
+    double critic_sum = 0.0, composite_sum = 0.0;
+    for (int i = 0; i < 8; ++i) {
+      const float r = batch.reward[std::size_t(i)];
+      q1[std::size_t(i)] = r;
+      q2[std::size_t(i)] = -2.0f * r;
+      q_target[std::size_t(i)] = 0.5f + r;
+      const double td_q = 0.5 * (std::abs(r) + std::abs(2.0 * r));
+      const double td_q_target = 0.5 + r;
+      const double td_pi = 3.0 - (std::min(r, -2.0f * r) + 1.0);  // soft advantage
+      critic_sum += td_q;
+      composite_sum += 1.0 * td_q + 0.5 * std::abs(td_q_target) + 0.25 * std::abs(td_pi);
+    }
+    ReplayFeedback feedback;
+    feedback.terms = {q1.data(), q2.data(), y.data(), q_target.data(), actor.data()};
+    feedback.count = 8;
+    feedback.entropy = 1.0;
+    feedback.alpha = 0.2;
+    replay->after_update(batch, feedback);
+    replay->end_episode(1);
+    double logged = -1.0;
+    for (const auto& [name, value] : replay->columns()) {
+      if (name == "mean_priority_delta") logged = value;
+    }
+    const double expected = (k.composite ? composite_sum : critic_sum) / 8.0;
+    EXPECT_NEAR(logged, expected, 1e-5 * (1.0 + expected)) << k.algo << " " << k.mode;
+    EXPECT_EQ(replay->needs_target_q_on_batch(), k.composite) << k.algo << " " << k.mode;
+  }
+}
+
 TEST(Td3Agent, ExportedPolicyActsLikeTheAgent) {
   Rng rng(5);
   auto agent = make_agent(small("td3"), 4, 2, false, rng);
