@@ -20,6 +20,7 @@
 
 #include "apps/cli_util.hpp"
 #include "apps/commands.hpp"
+#include "sacnav/experiment/paper_scenes.hpp"
 #include "sacnav/render/map_image.hpp"
 #include "sacnav/sim/scenario.hpp"
 
@@ -27,8 +28,6 @@ namespace sacnav::apps {
 
 namespace {
 
-const char* const kScenes[] = {"obstacle_free", "discrete", "one_shape", "u_shape",
-                               "mixed_1",       "mixed_2",  "lab"};
 
 /// A few held-out test worlds (scenarios/test), one per family, driven by the generalist.
 const char* const kDemoTestWorlds[] = {"cellular-900000", "clutter-901000", "traps-902000",
@@ -86,16 +85,19 @@ void add_demo_command(CLI::App& app) {
     if (a->train_episodes < 1) throw InputError("option --train-episodes: must be >= 1");
     if (a->threads < 1) throw InputError("option --threads: must be >= 1");
     make_folders(a->out + "/scenes");
+    // The paper's scenes: the registry file of the scene folder (scenarios/paper/SCENES).
+    const std::vector<std::string> scenes = paper_scene_names(a->scenes);
 
     // 1. The scenes.
     std::printf("== 1/4  the paper's scenes (pictures in %s/scenes)\n", a->out.c_str());
-    for (const char* name : kScenes) {
+    for (const std::string& name : scenes) {
       const Scenario s = load_scenario(a->scenes + "/" + name + ".yaml");
       MapImage image(s);
       image.draw_scene(s);
       image.write_png(a->out + "/scenes/" + name + ".png");
       std::printf(
-          "  %-14s %.0f x %.0f m, %2zu obstacles, start (%.1f, %.1f) -> goal (%.1f, %.1f)\n", name,
+          "  %-14s %.0f x %.0f m, %2zu obstacles, start (%.1f, %.1f) -> goal (%.1f, %.1f)\n",
+          name.c_str(),
           s.arena_width, s.arena_height, s.obstacles.size(), s.start.x, s.start.y, s.goal.x,
           s.goal.y);
     }
@@ -104,7 +106,7 @@ void add_demo_command(CLI::App& app) {
     std::printf("\n== 2/4  trained EP-PER-SAC policies from %s driving each scene\n",
                 a->models.c_str());
     int failures = 0;
-    for (const char* name : kScenes) {
+    for (const std::string& name : scenes) {
       const std::string model = a->models + "/" + name + ".sacnav";
       const std::string out = a->out + "/models/" + name;
       std::vector<std::string> args = {
@@ -117,7 +119,8 @@ void add_demo_command(CLI::App& app) {
       }
       make_folders(out);
       if (run_self(args, out + "/eval.log") != 0) {
-        std::printf("  %-14s evaluation failed (see %s/eval.log)\n", name, out.c_str());
+        std::printf("  %-14s evaluation failed (see %s/eval.log)\n", name.c_str(),
+                    out.c_str());
         ++failures;
         continue;
       }
@@ -125,8 +128,7 @@ void add_demo_command(CLI::App& app) {
       const auto& m = result["episodes"][0]["metrics"];
       std::printf(
           "  %-14s %-28s %-9s %4d steps, %5.2f m path, min clearance %.3f m -> %s/paths.png\n",
-          name,
-          learned ? ("policy " + std::string(name) + ".sacnav").c_str()
+          name.c_str(), learned ? ("policy " + name + ".sacnav").c_str()
                   : "no policy committed: DWA",
           m["outcome"].get<std::string>().c_str(), m["steps"].get<int>(),
           m["path_length"].get<double>(), m["min_clearance"].get<double>(), out.c_str());
@@ -141,7 +143,7 @@ void add_demo_command(CLI::App& app) {
       ++failures;
     } else {
       std::vector<std::string> worlds;
-      for (const char* name : kScenes) worlds.push_back(a->scenes + "/" + name + ".yaml");
+      for (const std::string& name : scenes) worlds.push_back(a->scenes + "/" + name + ".yaml");
       for (const char* name : kDemoTestWorlds) worlds.push_back(a->test_worlds + "/" + name + ".yaml");
       for (const std::string& world : worlds) {
         const std::string name = world.substr(world.find_last_of('/') + 1, std::string::npos);

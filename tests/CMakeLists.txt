@@ -22,7 +22,7 @@ sacnav_add_test(env_test SOURCES env/nav_env_test.cpp env/observation_test.cpp
 sacnav_add_test(distance_field_test SOURCES env/distance_field_test.cpp)
 
 # Layers with their own test lists.
-foreach(layer render eval worlds planners rl apps experiment ros property)
+foreach(layer render eval worlds planners rl apps experiment ros property package tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

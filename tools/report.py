@@ -22,15 +22,43 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
-ALGOS = ["ep-per-sac", "per-sac", "sac"]
-LABEL = {"ep-per-sac": "EP-PER-SAC", "per-sac": "PER-SAC", "sac": "SAC", "apf": "APF", "dwa": "DWA"}
+# The paper's three algorithms, in its figures' order, and their colours; other algorithms in a
+# results tree (td3, per-td3, ...) follow in name order with colours of their own.
+PAPER_ALGOS = ("ep-per-sac", "per-sac", "sac")
 COLOUR = {"ep-per-sac": "tab:green", "per-sac": "tab:orange", "sac": "tab:blue",
           "apf": "tab:purple", "dwa": "tab:brown"}
-SCENE_ORDER = ["obstacle_free", "discrete", "one_shape", "u_shape", "mixed_1", "mixed_2", "lab"]
-# The paper's path steps (Section IV, Fig. 21): EP-PER-SAC / PER-SAC / SAC.
+OTHER_COLOURS = ("tab:red", "tab:pink", "tab:olive", "tab:cyan", "tab:gray", "black")
+# The registry of the paper's scenes (one name per line, '#' comments): their order in the report.
+SCENE_LIST = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios", "paper", "SCENES")
+# The paper's path steps (Section IV, Fig. 21) per scene and algorithm.
 PAPER_STEPS = {"obstacle_free": (90, 94, 95), "discrete": (102, 115, 123), "one_shape": (138, 142, 146),
                "u_shape": (131, 140, 143), "mixed_1": (194, 217, 244), "mixed_2": (199, 238, 286)}
+PAPER_STEPS = {scene: dict(zip(PAPER_ALGOS, steps)) for scene, steps in PAPER_STEPS.items()}
 BOOTSTRAP = 4000
+
+
+def label(name):
+    """Display name of an algorithm or planner: ep-per-sac -> EP-PER-SAC, dwa -> DWA."""
+    return name.upper()
+
+
+def colour(name, order):
+    if name in COLOUR:
+        return COLOUR[name]
+    others = [n for n in order if n not in COLOUR]
+    return OTHER_COLOURS[others.index(name) % len(OTHER_COLOURS)] if name in others else "black"
+
+
+def scene_order(path=SCENE_LIST):
+    """The paper's scene names from the registry file, in order."""
+    with open(path) as f:
+        names = [line.split("#", 1)[0].strip() for line in f]
+    return [n for n in names if n]
+
+
+def algorithm_order(names):
+    """The paper's algorithms first (in its order), then the others by name."""
+    return sorted(set(names), key=lambda a: (PAPER_ALGOS.index(a) if a in PAPER_ALGOS else len(PAPER_ALGOS), a))
 
 
 def fail(message):
@@ -233,9 +261,9 @@ def main():
     if not runs:
         fail(f"{args.root}: no training runs found (expected <algo>/<scene>/seed-<n>/episodes.csv)")
     rng = np.random.default_rng(12345)
-    scenes = [s for s in SCENE_ORDER if any(k[1] == s for k in runs)]
+    scenes = [s for s in scene_order() if any(k[1] == s for k in runs)]
     scenes += sorted({k[1] for k in runs} - set(scenes))
-    algos = [a for a in ALGOS if any(k[0] == a for k in runs)]
+    algos = algorithm_order(k[0] for k in runs)
     planners = sorted({k[0] for k in baselines})
 
     # 1. Average return per episode, mean and 95% band across seeds (paper Fig. 8, 11).
@@ -249,10 +277,10 @@ def main():
             curves = np.array([smooth(r["episodes"]["return"][:length], args.window) for r in group])
             x = np.arange(1, length + 1)
             m = curves.mean(axis=0)
-            ax.plot(x, m, color=COLOUR[algo], label=f"{LABEL[algo]} (n={len(group)})")
+            ax.plot(x, m, color=colour(algo, algos), label=f"{label(algo)} (n={len(group)})")
             if len(group) > 1:
                 half = t_quantile(len(group)) * curves.std(axis=0, ddof=1) / math.sqrt(len(group))
-                ax.fill_between(x, m - half, m + half, color=COLOUR[algo], alpha=0.2)
+                ax.fill_between(x, m - half, m + half, color=colour(algo, algos), alpha=0.2)
         ax.set_xlabel("training episode")
         ax.set_ylabel(f"return ({args.window}-episode moving average)")
         ax.set_title(f"{scene}: average return per episode, mean and 95% CI across seeds")
@@ -272,15 +300,15 @@ def main():
             for r in runs.get((algo, scene), []):
                 e = fixed_episode(r["eval"]) if r["eval"] else None
                 if e and "trajectory" in e:
-                    ax.plot(e["trajectory"]["x"], e["trajectory"]["y"], color=COLOUR[algo], lw=1.2, alpha=0.8,
-                            label=LABEL[algo] if first else None)
+                    ax.plot(e["trajectory"]["x"], e["trajectory"]["y"], color=colour(algo, algos), lw=1.2, alpha=0.8,
+                            label=label(algo) if first else None)
                     first = False
         for planner in planners:
             ev = baselines.get((planner, scene))
             e = fixed_episode(ev) if ev else None
             if e and "trajectory" in e:
-                ax.plot(e["trajectory"]["x"], e["trajectory"]["y"], "--", color=COLOUR.get(planner, "k"), lw=1.5,
-                        label=f"{LABEL.get(planner, planner)} ({e['metrics']['outcome']})")
+                ax.plot(e["trajectory"]["x"], e["trajectory"]["y"], "--", color=colour(planner, algos), lw=1.5,
+                        label=f"{label(planner)} ({e['metrics']['outcome']})")
         ax.set_title(f"{scene}: paths from the fixed start (one line per seed)")
         ax.legend(loc="best", fontsize=8)
         save(fig, args.out, f"paths_{scene}")
@@ -324,10 +352,12 @@ def main():
             xs.append(j + (2 * i) * width)
             means.append(ci[0] if ci[3] else 0)
             errs.append(0 if ci[3] < 2 else ci[0] - ci[1])
-        ax.bar(xs, means, width, yerr=errs, color=COLOUR[algo], label=f"{LABEL[algo]} (sacnav)")
-        paper = [PAPER_STEPS.get(s, (0, 0, 0))[ALGOS.index(algo)] for s in scenes]
-        ax.bar([x + width for x in xs], paper, width, color=COLOUR[algo], alpha=0.35, hatch="//",
-               label=f"{LABEL[algo]} (paper)")
+        ax.bar(xs, means, width, yerr=errs, color=colour(algo, algos), label=f"{label(algo)} (sacnav)")
+        if algo not in PAPER_ALGOS:
+            continue
+        paper = [PAPER_STEPS.get(s, {}).get(algo, 0) for s in scenes]
+        ax.bar([x + width for x in xs], paper, width, color=colour(algo, algos), alpha=0.35, hatch="//",
+               label=f"{label(algo)} (paper)")
     ax.set_xticks([j + (len(algos) - 0.5) * width for j in range(len(scenes))])
     ax.set_xticklabels(scenes)
     ax.set_ylabel("path steps from the fixed start (successful runs)")
@@ -354,11 +384,11 @@ def main():
             conv_text = fmt(mean_ci(conv), 0) + (f", {len(conv)}/{row['n']} reached" if len(conv) < row["n"] else "")
             paper = PAPER_STEPS.get(scene)
             lines.append("| " + " | ".join([
-                LABEL[algo], str(row["n"]), fmt(mean_ci(row["final_return"])), conv_text,
+                label(algo), str(row["n"]), fmt(mean_ci(row["final_return"])), conv_text,
                 fmt(mean_ci([w for w in row["wall_to_threshold"] if w is not None])),
                 f"{int(sum(row['fixed_success']))}/{len(row['fixed_success'])}",
                 fmt(mean_ci([v for v in row["fixed_steps"] if v is not None])),
-                str(paper[ALGOS.index(algo)]) if paper else "–",
+                str(paper[algo]) if paper and algo in paper else "–",
                 fmt(mean_ci([v for v in row["fixed_path_length"] if v is not None]), 2),
                 fmt(mean_ci([v for v in row["fixed_duration"] if v is not None])),
                 fmt(mean_ci([v for v in row["fixed_path_length_ratio"] if v is not None]), 2),
@@ -375,7 +405,7 @@ def main():
             ok = m and m["outcome"] == "goal"
             sampled = ev["summary"]["sampled"]
             lines.append("| " + " | ".join([
-                LABEL.get(planner, planner) + " (classical)", "1", "–", "–", "–",
+                label(planner) + " (classical)", "1", "–", "–", "–",
                 m["outcome"] if m else "–", f"{m['steps']}" if ok else "–", "–",
                 f"{m['path_length']:.2f}" if ok else "–", f"{m['duration']:.1f}" if ok else "–",
                 f"{m['path_length_ratio']:.2f}" if ok else "–", f"{m['mean_abs_delta_omega']:.3f}" if ok else "–",
@@ -403,7 +433,7 @@ def main():
                     continue
                 d, lo, hi = bootstrap_diff(xa, xb, rng)
                 ci = f"{d:.1f} [{lo:.1f}, {hi:.1f}]" if not math.isnan(lo) else f"{d:.1f} (too few seeds)"
-                lines.append(f"| {scene} | {LABEL[a]} | {LABEL[b]} | {metric} | {ci} | "
+                lines.append(f"| {scene} | {label(a)} | {label(b)} | {metric} | {ci} | "
                              f"{prob_improvement(xa, xb, higher):.2f} |")
     with open(os.path.join(args.out, "tables.md"), "w") as f:
         f.write("\n".join(lines) + "\n")

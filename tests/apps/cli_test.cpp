@@ -10,8 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "run_sacnav.hpp"
+#include "sacnav/experiment/paper_scenes.hpp"
 
 namespace {
 
@@ -116,24 +118,36 @@ TEST(Cli, RenderWritesPng) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
-// The README's main job without its training part: every scene drawn and driven, and every
-// policy committed under models/ reaches its scene's goal from the fixed start.
+// The README's main job without its training part: every paper scene (the registry,
+// scenarios/paper/SCENES) drawn, and each driven by its committed policy models/<scene>.sacnav to
+// the goal from the fixed start. Fails if a policy file is missing (the demo would drive DWA
+// instead) or stops reaching its goal.
 TEST(Cli, DemoWithoutTrainingDrivesEveryScene) {
+  const std::vector<std::string> scenes =
+      sacnav::paper_scene_names(std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper");
+  ASSERT_EQ(scenes.size(), 7u);  // the paper's seven scenes
+  for (const std::string& name : scenes) {
+    EXPECT_TRUE(sacnav::test_util::exists(std::string(SACNAV_SOURCE_DIR) + "/models/" + name +
+                                          ".sacnav"))
+        << "models/" << name << ".sacnav is missing";
+  }
   const std::string out = ::testing::TempDir() + "/demo";
   const CommandResult r = run_sacnav("demo --no-train --out " + out);
   ASSERT_EQ(r.code, 0) << r.out << r.err;
-  int policies = 0;
-  std::istringstream lines(r.out);
-  std::string line;
-  while (std::getline(lines, line)) {
-    if (line.find(".sacnav") == std::string::npos || line.find("steps") == std::string::npos) {
-      continue;
+  for (const std::string& name : scenes) {
+    // The scene's line of part 2: "  <scene>  policy <scene>.sacnav  goal  N steps, ...".
+    bool driven = false;
+    std::istringstream lines(r.out);
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (line.rfind("  " + name + " ", 0) != 0 || line.find(" steps") == std::string::npos ||
+          line.find("policy " + name + ".sacnav") == std::string::npos) {
+        continue;
+      }
+      driven = true;
+      EXPECT_NE(line.find(" goal "), std::string::npos) << line;
     }
-    ++policies;
-    EXPECT_NE(line.find(" goal "), std::string::npos) << line;
-  }
-  EXPECT_GE(policies, 1) << r.out;
-  for (const char* name : {"obstacle_free", "u_shape", "lab"}) {
+    EXPECT_TRUE(driven) << name << ": not driven by models/" << name << ".sacnav\n" << r.out;
     EXPECT_GT(slurp(out + "/scenes/" + name + ".png").size(), 8u) << name;
   }
 }

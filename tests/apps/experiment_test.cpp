@@ -88,15 +88,31 @@ TEST(Experiment, GridRunsEvaluatesSkipsWhenFinishedAndReports) {
   EXPECT_NE(tables.find("| SAC | 2 |"), std::string::npos) << tables;
 }
 
-TEST(Experiment, InterruptedGridResumesToTheSameBudget) {
-  const std::string root = unique_root("resume");
+// episodes.csv without its last column (wall time, the only clock-dependent value).
+std::string rows_without_wall_time(const std::string& path) {
+  std::stringstream in(slurp(path));
+  std::string line, rows;
+  while (std::getline(in, line)) rows += line.substr(0, line.rfind(',')) + "\n";
+  return rows;
+}
+
+// A grid interrupted (SIGINT) for sure part-way through its run, then resumed, ends with the
+// rows, the policy and the evaluation of the same grid run without interruption.
+TEST(Experiment, InterruptedGridResumesToTheRowsOfAnUninterruptedOne) {
   const std::string config = write_file(
       "resume.yaml",
       "name: resume\nalgorithms: [sac]\nscenes: [obstacle_free]\nseeds: [7]\nepisodes: 40\n"
       "jobs: 1\neval_sampled: 0\n"
       "train: {warmup_steps: 100, eval_every: 0, checkpoint_every: 1, sac: {hidden: [32, 32], "
       "batch_size: 32}, nav: {max_steps: 100}}\n");
-  const std::string episodes = root + "/resume/sac/obstacle_free/seed-7/episodes.csv";
+  const std::string run = "/resume/sac/obstacle_free/seed-7";
+  const std::string reference = unique_root("resume_reference");
+  const Result uninterrupted = sacnav("experiment " + config + " --out " + reference);
+  ASSERT_EQ(uninterrupted.code, 0) << uninterrupted.out << uninterrupted.err;
+  ASSERT_EQ(count_lines(reference + run + "/episodes.csv"), 41);
+
+  const std::string root = unique_root("resume");
+  const std::string episodes = root + run + "/episodes.csv";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -106,24 +122,38 @@ TEST(Experiment, InterruptedGridResumesToTheSameBudget) {
     ::execl(SACNAV_EXE, SACNAV_EXE, "experiment", config.c_str(), "--out", root.c_str(), nullptr);
     std::_Exit(127);
   }
-  // Interrupt once a few episodes are written.
+  // Interrupt once a few episodes are written (40 episodes take several times longer).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (count_lines(episodes) < 4 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
   const int rows_at_stop = count_lines(episodes) - 1;
-  if (rows_at_stop < 40) {
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << status;
-    EXPECT_TRUE(exists(root + "/resume/sac/obstacle_free/seed-7/checkpoint/state.bin"));
-    EXPECT_FALSE(exists(root + "/resume/sac/obstacle_free/seed-7/eval.json"));
-  }
+  ASSERT_GE(rows_at_stop, 3);
+  ASSERT_LT(rows_at_stop, 40) << "the run finished before it could be interrupted";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << status;
+  EXPECT_TRUE(exists(root + run + "/checkpoint/state.bin"));
+  EXPECT_FALSE(exists(root + run + "/eval.json"));
+
   const Result resumed = sacnav("experiment " + config + " --out " + root);
   ASSERT_EQ(resumed.code, 0) << resumed.out << resumed.err;
   EXPECT_EQ(count_lines(episodes), 41);
-  EXPECT_TRUE(exists(root + "/resume/sac/obstacle_free/seed-7/eval.json"));
+  EXPECT_EQ(rows_without_wall_time(episodes),
+            rows_without_wall_time(reference + run + "/episodes.csv"));
+  const std::string policy = slurp(reference + run + "/policy.sacnav");
+  ASSERT_FALSE(policy.empty());
+  EXPECT_TRUE(slurp(root + run + "/policy.sacnav") == policy) << "policy bytes differ";
+  // The final evaluation of the trained policy: the same file but for the run folder's path.
+  const std::string eval_a = slurp(reference + run + "/evaluation/eval.json");
+  std::string eval_b = slurp(root + run + "/evaluation/eval.json");
+  ASSERT_FALSE(eval_a.empty());
+  for (std::size_t at = eval_b.find(root); at != std::string::npos; at = eval_b.find(root, at)) {
+    eval_b.replace(at, root.size(), reference);
+    at += reference.size();
+  }
+  EXPECT_EQ(eval_a, eval_b);
 }
 
 TEST(Experiment, BadFilesExit2WithFileAndKey) {

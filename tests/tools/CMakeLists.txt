@@ -1,0 +1,4 @@
+# tools/report.py on a synthetic results tree with known answers (Debian's python3 has matplotlib).
+add_test(NAME tools.report_numbers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py -v)
+set_tests_properties(tools.report_numbers PROPERTIES TIMEOUT 120)
