@@ -7,14 +7,13 @@
 
 #include "core/yaml_archive.hpp"
 #include "sacnav/experiment/grid.hpp"
+#include "sacnav/planners/planner_factory.hpp"
 #include "sacnav/sim/scenario.hpp"
 
 namespace sacnav {
 
 namespace {
 
-const std::vector<std::string> kAlgorithms = {"sac", "per-sac", "ep-per-sac"};
-const std::vector<std::string> kPlanners = {"apf", "dwa"};
 
 /// YamlReader plus lists: list keys are looked up in the mapping of the current section and
 /// marked as consumed, so the reader's unknown-key check still covers them.
@@ -248,13 +247,16 @@ void validate_experiment_config(const ExperimentConfig& e, const std::string& pa
   if (e.scenes.empty()) bad("scenes", "missing or empty (expected a list of scenes)");
   if (e.seeds.empty()) bad("seeds", "missing or empty (expected a list of integers)");
   for (const auto& a : e.algorithms) {
-    if (std::find(kAlgorithms.begin(), kAlgorithms.end(), a) == kAlgorithms.end()) {
-      bad("algorithms", "unknown algorithm '" + a + "' (expected " + join(kAlgorithms) + ")");
+    // The registries: every algorithm `sacnav train --algo` accepts, every classical planner.
+    const std::vector<std::string>& algorithms = algorithm_names();
+    if (std::find(algorithms.begin(), algorithms.end(), a) == algorithms.end()) {
+      bad("algorithms", "unknown algorithm '" + a + "' (expected " + join(algorithms) + ")");
     }
   }
   for (const auto& p : e.baselines) {
-    if (std::find(kPlanners.begin(), kPlanners.end(), p) == kPlanners.end()) {
-      bad("baselines", "unknown planner '" + p + "' (expected " + join(kPlanners) + ")");
+    const std::vector<std::string> planners = planner_names();
+    if (std::find(planners.begin(), planners.end(), p) == planners.end()) {
+      bad("baselines", "unknown planner '" + p + "' (expected " + join(planners) + ")");
     }
   }
   for (const auto& [scene, value] : e.episodes_per_scene) {

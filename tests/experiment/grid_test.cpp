@@ -8,6 +8,8 @@
 #include "sacnav/experiment/experiment_config.hpp"
 #include "sacnav/experiment/grid.hpp"
 #include "sacnav/experiment/slurm.hpp"
+#include "sacnav/planners/planner_factory.hpp"
+#include "sacnav/rl/train/train_config.hpp"
 
 namespace sacnav {
 namespace {
@@ -91,6 +93,37 @@ TEST(ExperimentConfig, UnknownKeysAndBadValuesNameTheKeyPath) {
   EXPECT_NE(error_of("name: x\nalgorithms: [sac]\nscenes: [u_shape]\nepisodes: 2\nseeds: [1, 1]\n")
                 .find("'seeds'"),
             std::string::npos);
+}
+
+// Algorithm and planner names come from the registries (algorithm_names(), planner_names()):
+// every --algo name is accepted, an unknown one is refused with the registry's list.
+TEST(ExperimentConfig, AlgorithmsAndBaselinesAreTheRegistries) {
+  const auto check = [](const std::string& algorithms, const std::string& baselines) {
+    ExperimentConfig c = experiment_config_from_yaml_text(
+        "name: x\nscenes: [u_shape]\nseeds: [1]\nepisodes: 2\nalgorithms: " + algorithms +
+            "\nbaselines: " + baselines + "\n",
+        "r.yaml");
+    validate_experiment_config(c, "r.yaml");
+  };
+  std::string all;
+  for (const std::string& a : algorithm_names()) all += (all.empty() ? "" : ", ") + a;
+  std::string planners;
+  for (const std::string& p : planner_names()) planners += (planners.empty() ? "" : ", ") + p;
+  EXPECT_NO_THROW(check("[" + all + "]", "[" + planners + "]"));
+  EXPECT_NE(all.find("ep-per-td3"), std::string::npos);
+  try {
+    check("[sac, no-such-algo]", "[]");
+    ADD_FAILURE() << "no-such-algo accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-algo"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(all), std::string::npos) << e.what();
+  }
+  try {
+    check("[sac]", "[teb]");
+    ADD_FAILURE() << "teb accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(planners), std::string::npos) << e.what();
+  }
 }
 
 Grid grid_of(const std::string& text) {
