@@ -7,22 +7,28 @@
 #include <vector>
 
 #include "sacnav/eval/shortest_path.hpp"
+#include "sacnav/experiment/paper_scenes.hpp"
 #include "sacnav/planners/planner_factory.hpp"
 
 namespace sacnav {
 namespace {
 
-const char* const kScenes[] = {"obstacle_free", "discrete", "one_shape", "u_shape",
-                               "mixed_1",       "mixed_2",  "lab"};
+const std::string kPaperScenes = std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper";
+
+/// The paper's scenes (the registry, scenarios/paper/SCENES).
+const std::vector<std::string>& scenes() {
+  static const std::vector<std::string> names = paper_scene_names(kPaperScenes);
+  return names;
+}
 
 std::shared_ptr<const Scenario> load(int index) {
-  return std::make_shared<const Scenario>(load_scenario(
-      std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/" + kScenes[index] + ".yaml"));
+  return std::make_shared<const Scenario>(
+      load_scenario(kPaperScenes + "/" + scenes()[std::size_t(index)] + ".yaml"));
 }
 
 /// act() on up to 4096 observations met by the planner itself; the planner is reset at each
 /// recorded episode start, as in evaluation.
-void planner_act(benchmark::State& state, const char* name, int scene) {
+void planner_act(benchmark::State& state, const std::string& name, int scene) {
   const auto scenario = load(scene);
   auto planner = make_planner(name, *scenario, PlannerConfig{});
   EnvConfig config;
@@ -75,15 +81,15 @@ void shortest_path_build(benchmark::State& state, int scene) {
 }
 
 const bool registered = [] {
-  for (int s = 0; s < 7; ++s) {
-    for (const char* name : {"apf", "dwa"}) {
-      benchmark::RegisterBenchmark(
-          (std::string("BM_PlannerAct/") + name + "/" + kScenes[s]).c_str(),
-          [name, s](benchmark::State& st) { planner_act(st, name, s); });
+  for (int s = 0; s < int(scenes().size()); ++s) {
+    const std::string& scene = scenes()[std::size_t(s)];
+    for (const std::string& name : planner_names()) {
+      benchmark::RegisterBenchmark((std::string("BM_PlannerAct/") + name + "/" + scene).c_str(),
+                                   [name, s](benchmark::State& st) { planner_act(st, name, s); });
     }
-    benchmark::RegisterBenchmark((std::string("BM_ShortestPathQuery/") + kScenes[s]).c_str(),
+    benchmark::RegisterBenchmark((std::string("BM_ShortestPathQuery/") + scene).c_str(),
                                  [s](benchmark::State& st) { shortest_path_query(st, s); });
-    benchmark::RegisterBenchmark((std::string("BM_ShortestPathBuild/") + kScenes[s]).c_str(),
+    benchmark::RegisterBenchmark((std::string("BM_ShortestPathBuild/") + scene).c_str(),
                                  [s](benchmark::State& st) { shortest_path_build(st, s); });
   }
   return true;
