@@ -1,8 +1,12 @@
 // sacnav eval: runs a classical planner (--planner) or a trained policy (--policy) through the
 // evaluator on one scenario or many (files, folders), prints the metrics and writes eval.json
 // (and paths.png, or paths/<world>.png with --pictures) to --out.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -38,6 +42,8 @@ struct EvalArgs {
   int max_steps{EnvConfig{}.max_steps};
   bool no_trajectories{false};
   bool pictures{false};
+  bool animate{false};   ///< --animate: animated GIFs through tools/animate.py
+  int animate_episode{0};  ///< --animate-episode
   CLI::Option* episodes_option{nullptr};
   CLI::Option* sampled_option{nullptr};
   CLI::Option* seed_option{nullptr};
@@ -205,6 +211,45 @@ WorldsResult evaluate_policy(const EvalArgs& args, const ResolvedConfigs& c,
   return evaluate_worlds(worlds, make, c.env, c.eval, progress);
 }
 
+/// --animate: runs tools/animate.py on eval.json for one world (empty: a one-world file),
+/// writing `out`. Debian's python3 first (python3-matplotlib, python3-pil), then the PATH's.
+void animate_episode(const std::string& eval_json, const std::string& world, int episode,
+                     const std::string& out) {
+  const std::string script = std::string(SACNAV_SOURCE_DIR) + "/tools/animate.py";
+  std::vector<std::string> interpreters;
+  if (const char* chosen = std::getenv("SACNAV_PYTHON")) interpreters.push_back(chosen);
+  if (::access("/usr/bin/python3", X_OK) == 0) interpreters.push_back("/usr/bin/python3");
+  interpreters.push_back("python3");
+  int code = 1;
+  for (const std::string& python : interpreters) {
+    std::vector<std::string> args = {python, script, eval_json, "-o", out, "--episode",
+                                     std::to_string(episode)};
+    if (!world.empty()) {
+      args.push_back("--world");
+      args.push_back(world);
+    }
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execvp(argv[0], argv.data());
+      std::_Exit(127);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+    if (code != 3 && code != 127) break;  // 3: no matplotlib here, 127: no such interpreter
+  }
+  if (code == 2) throw InputError("option --animate: tools/animate.py rejected " + eval_json);
+  if (code != 0) {
+    throw InputError("option --animate: tools/animate.py failed (exit " + std::to_string(code) +
+                     "); it needs python3 with matplotlib, numpy, Pillow and PyYAML (Debian: "
+                     "python3-matplotlib python3-pil python3-yaml)");
+  }
+}
+
 /// One scenario file: the one-world table, eval.json "sacnav-eval-1" and paths.png.
 void run_one_world(const EvalArgs& args, const std::string& path) {
   const auto scenario = std::make_shared<const Scenario>(load_scenario(path));
@@ -228,6 +273,7 @@ void run_one_world(const EvalArgs& args, const std::string& path) {
       render_paths(*scenario, result, png_path);
       std::printf("wrote %s\n", png_path.c_str());
     }
+    if (args.animate) animate_episode(json_path, "", args.animate_episode, args.out + "/animation.gif");
   }
 }
 
@@ -240,7 +286,7 @@ void run_many_worlds(const EvalArgs& args, const std::vector<std::string>& files
   }
   ResolvedConfigs c = resolve_configs(args);
   // Trajectories are kept only to draw them: eval.json of many worlds stays small.
-  c.eval.record_trajectories = args.pictures && !args.no_trajectories;
+  c.eval.record_trajectories = (args.pictures || args.animate) && !args.no_trajectories;
   if (args.pictures && args.out.empty()) {
     throw InputError("option --pictures: needs --out DIR (pictures go to DIR/paths/)");
   }
@@ -258,7 +304,14 @@ void run_many_worlds(const EvalArgs& args, const std::vector<std::string>& files
     const std::string json_path = args.out + "/eval.json";
     write_file_atomic(json_path, worlds_result_to_json(result));
     std::printf("wrote %s\n", json_path.c_str());
-    if (c.eval.record_trajectories) {
+    if (args.animate) {
+      make_folders(args.out + "/animations");
+      for (const EvalResult& world : result.worlds) {
+        animate_episode(json_path, world.scenario, args.animate_episode,
+                        args.out + "/animations/" + world.scenario + ".gif");
+      }
+    }
+    if (c.eval.record_trajectories && args.pictures) {
       make_folders(args.out + "/paths");
       for (std::size_t w = 0; w < worlds.size(); ++w) {
         render_paths(*worlds[w], result.worlds[w],
@@ -273,6 +326,13 @@ void run_eval(const EvalArgs& args) {
   // Inputs, validated at the boundary.
   if (args.planner.empty() == args.policy.empty()) {
     throw InputError("sacnav eval: give exactly one of --planner apf|dwa or --policy FILE");
+  }
+  if (args.animate && (args.out.empty() || args.no_trajectories)) {
+    throw InputError("option --animate: needs --out DIR and the trajectories (no --no-trajectories)");
+  }
+  if (args.animate_episode < 0) {
+    throw InputError("option --animate-episode: must be >= 0, got " +
+                     std::to_string(args.animate_episode));
   }
   // One file keeps the one-world output; several, or any folder, evaluate many worlds.
   if (args.scenarios.size() == 1 && !std::filesystem::is_directory(args.scenarios[0])) {
@@ -339,6 +399,12 @@ void add_eval_commands(CLI::App& app) {
   eval->add_flag("--pictures", args->pictures,
                  "With several worlds: draw each world's paths to OUT/paths/<world>.png "
                  "(one world always draws OUT/paths.png)");
+  eval->add_flag("--animate", args->animate,
+                 "Write an animated GIF of an episode (robot, scan, moving obstacles, path so "
+                 "far): DIR/animation.gif, or DIR/animations/<world>.gif per world "
+                 "(tools/animate.py, python3-matplotlib + python3-pil)");
+  eval->add_option("--animate-episode", args->animate_episode,
+                   "Episode index (per world) that --animate draws (default 0)");
   eval->callback([args] { run_eval(*args); });
 }
 

@@ -153,6 +153,12 @@ if(SACNAV_BUILD_TESTS)
                    --scenario ${PROJECT_SOURCE_DIR}/scenarios/paper/lab.yaml
                    --out ${CMAKE_CURRENT_BINARY_DIR}/e2e ${_e2e_controller})
   set_tests_properties(ros_e2e PROPERTIES TIMEOUT 180 LABELS ros RUN_SERIAL TRUE)
+  # A moving obstacle crosses the robot's path (tests/ros/crossing.yaml), DWA drives.
+  add_test(NAME ros_e2e_moving
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/ros/e2e_moving_test.py
+                   --sim $<TARGET_FILE:sacnav_sim> --planner-node $<TARGET_FILE:sacnav_planner>
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_moving)
+  set_tests_properties(ros_e2e_moving PROPERTIES TIMEOUT 150 LABELS ros RUN_SERIAL TRUE)
   add_test(NAME ros_launch_files
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/ros/launch_files_test.py
                    --ros-dir ${CMAKE_CURRENT_SOURCE_DIR} --planner-node $<TARGET_FILE:sacnav_planner>

@@ -73,9 +73,10 @@ class SimNode {
     preallocate();
     publish_static_frames();
     ROS_INFO(
-        "sacnav_sim: scenario '%s' (%zu obstacles), %d-beam laser at %.1f Hz, step %.3f s, "
-        "time scale %.2f%s",
-        scenario_.name.c_str(), scenario_.obstacles.size(), config.laser.beams, config.laser.rate,
+        "sacnav_sim: scenario '%s' (%zu obstacles, %zu moving), %d-beam laser at %.1f Hz, step "
+        "%.3f s, time scale %.2f%s",
+        scenario_.name.c_str(), scenario_.obstacles.size(), scenario_.geometry.movers.size(),
+        config.laser.beams, config.laser.rate,
         config.step_period, config.time_scale, config.publish_clock ? " (/clock)" : "");
   }
 
@@ -104,7 +105,11 @@ class SimNode {
       publish_clock();
       if (steps % odom_every_ == 0) publish_odom();
       if (steps % scan_every_ == 0) publish_scan();
-      if (scenario_.geometry.has_temporary && steps % obstacles_every == 0) publish_obstacles();
+      // Markers: moving obstacles with every scan, temporary ones twice a second.
+      const bool moving = !scenario_.geometry.movers.empty() && steps % scan_every_ == 0;
+      if (moving || (scenario_.geometry.has_temporary && steps % obstacles_every == 0)) {
+        publish_obstacles();
+      }
     }
     ROS_INFO("sacnav_sim: stopped at t=%.2f s after %ld steps, %ld collision steps", state_.time,
              static_cast<long>(steps), static_cast<long>(collision_steps_));
@@ -132,10 +137,16 @@ class SimNode {
   }
 
   // The scenario's obstacles for Rviz, in the odometry (world) frame: temporary ones are added
-  // and deleted as they appear and vanish (refreshed twice a second).
+  // and deleted as they appear and vanish (refreshed twice a second); moving ones (blue) follow
+  // the simulator's poses (refreshed with every scan).
   void publish_obstacles() {
     if (obstacle_markers_.markers.empty()) {
       obstacle_markers_.markers.resize(scenario_.obstacles.size());
+      marker_mover_.assign(scenario_.obstacles.size(), -1);
+      const auto& movers = scenario_.geometry.movers;
+      for (std::size_t k = 0; k < movers.size(); ++k) {
+        marker_mover_[static_cast<std::size_t>(movers[k].obstacle)] = static_cast<int>(k);
+      }
       for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
         const Obstacle& o = scenario_.obstacles[i];
         visualization_msgs::Marker& m = obstacle_markers_.markers[i];
@@ -145,6 +156,11 @@ class SimNode {
         m.pose.orientation.w = 1.0;
         m.color.r = m.color.g = o.temporary() ? 0.9f : 0.5f;
         m.color.b = o.temporary() ? 0.3f : 0.5f;
+        if (o.moving()) {
+          m.color.r = 0.2f;
+          m.color.g = 0.4f;
+          m.color.b = 0.9f;
+        }
         m.color.a = 1.0f;
         m.scale.z = 0.3;
         m.pose.position.z = 0.15;
@@ -179,6 +195,12 @@ class SimNode {
       m.header.stamp = stamp(state_.time);
       m.action = scenario_.obstacles[i].active_at(state_.time) ? visualization_msgs::Marker::ADD
                                                                : visualization_msgs::Marker::DELETE;
+      if (marker_mover_[i] >= 0) {
+        const Pose2& p = state_.obstacle_poses[static_cast<std::size_t>(marker_mover_[i])];
+        m.pose.position.x = p.x;
+        m.pose.position.y = p.y;
+        m.pose.orientation = yaw_quaternion(p.yaw);
+      }
     }
     obstacles_pub_.publish(obstacle_markers_);
   }
@@ -217,15 +239,17 @@ class SimNode {
     step(scenario_, state_, action, rng_);
     if (state_.collided) {
       if (!in_contact_) {
-        ROS_WARN("sacnav_sim: collision at (%.3f, %.3f), t=%.2f s", state_.pose.x, state_.pose.y,
-                 state_.time);
+        ROS_WARN("sacnav_sim: collision%s at (%.3f, %.3f), t=%.2f s",
+                 state_.collided_moving ? " with a moving obstacle" : "", state_.pose.x,
+                 state_.pose.y, state_.time);
       }
       in_contact_ = true;
       ++collision_steps_;
       collided_since_report_ = true;
       state_.pose = before;
       state_.v = state_.omega = 0.0;
-      scan(scenario_, state_.pose, state_.time, state_.ranges.data(), rng_);
+      scan(scenario_, state_.pose, state_.time, state_.ranges.data(), rng_,
+           state_.obstacle_poses.empty() ? nullptr : state_.obstacle_poses.data());
     } else {
       in_contact_ = false;
     }
@@ -277,6 +301,7 @@ class SimNode {
   std_msgs::Bool collision_msg_;
   rosgraph_msgs::Clock clock_msg_;
   visualization_msgs::MarkerArray obstacle_markers_;
+  std::vector<int> marker_mover_;  ///< per obstacle: its index in geometry.movers, or -1
   Action command_{};
   double command_time_{0.0};
   bool has_command_{false};

@@ -19,7 +19,9 @@ inline bool disc_touches(const MoverGeometry& m, Pose2 pose, Vec2 p, double radi
   }
   const double reach = radius + m.bound;
   if (d2 > reach * reach) return false;
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const bool turning = m.type == Motion::Type::kRotate;
+  const double c = turning ? std::cos(pose.yaw) : m.start_cos;
+  const double s = turning ? std::sin(pose.yaw) : m.start_sin;
   const double lx = c * dx + s * dy, ly = -s * dx + c * dy;  // p in the box frame
   const double qx = std::max(std::abs(lx) - m.half_x, 0.0);
   const double qy = std::max(std::abs(ly) - m.half_y, 0.0);

@@ -359,6 +359,8 @@ MoverGeometry make_mover(const Obstacle& o, int index, double hw, double hh, Sce
     m.start = {o.circle.center.x, o.circle.center.y, 0.0};
     extent = {m.radius, m.radius};
   }
+  m.start_cos = std::cos(m.start.yaw);
+  m.start_sin = std::sin(m.start.yaw);
   const Vec2 lo = motion.has_region ? motion.region_min : Vec2{-hw, -hh};
   const Vec2 hi = motion.has_region ? motion.region_max : Vec2{hw, hh};
   m.centre_min = {lo.x + extent.x, lo.y + extent.y};

@@ -331,13 +331,22 @@ double scan_block_movers(const Scenario& scenario, double ox, double oy, double 
     const double cx = pose.x - ox, cy = pose.y - oy;
     const double reach = farthest + m.bound;
     if (cx * cx + cy * cy >= reach * reach) continue;
-    const movers::Frame frame{m.box ? std::cos(pose.yaw) : 1.0, m.box ? std::sin(pose.yaw) : 0.0};
+    movers::Frame frame{1.0, 0.0};
+    if (m.box) {
+      frame = m.type == Motion::Type::kRotate ? movers::Frame{std::cos(pose.yaw), std::sin(pose.yaw)}
+                                              : movers::Frame{m.start_cos, m.start_sin};
+    }
     if (movers::contains(m, pose, frame, ox, oy)) {
       // Sensor inside a moving obstacle: every reading is 0, as inside a static one.
       for (int i = 0; i < n; ++i) out[i] = 0.0;
       return 0.0;
     }
+    const double bound2 = m.bound * m.bound;
+    const double d2 = cx * cx + cy * cy;
     for (int i = 0; i < n; ++i) {
+      // The beam misses the shape's bounding disc: pointing away, or passing beside it.
+      const double along = cx * dx[i] + cy * dy[i];
+      if (d2 > bound2 && (along <= 0.0 || d2 - along * along > bound2)) continue;
       const double t = movers::ray(m, pose, frame, ox, oy, dx[i], dy[i]);
       if (t < out[i]) {
         out[i] = t;
@@ -407,9 +416,11 @@ bool scan(const Scenario& scenario, Pose2 pose, double time, double* out, Rng& r
 namespace {
 
 /// New speed and turn rate of a random walk, drawn from the episode's walk generator.
-void draw_walk(const Motion& motion, RandomWalkState& walk, Rng& rng) {
+void draw_walk(const Motion& motion, double dt, RandomWalkState& walk, Rng& rng) {
   walk.speed = rng.uniform(motion.speed_min, motion.speed_max);
-  walk.turn_rate = rng.uniform(motion.turn_rate_min, motion.turn_rate_max);
+  const double turn = rng.uniform(motion.turn_rate_min, motion.turn_rate_max) * dt;
+  walk.turn_cos = std::cos(turn);
+  walk.turn_sin = std::sin(turn);
 }
 
 /// Pose of mover k at `tau` seconds into the step that starts at state.time: scripted motions
@@ -421,10 +432,8 @@ Pose2 pose_in_step(const Scenario& scenario, const SimState& state, std::size_t 
   const Pose2 from = state.obstacle_poses[k];
   const double travel = walk.speed * tau;
   bool reversed = false;
-  return {bounce_into(from.x + travel * std::cos(walk.heading), m.centre_min.x, m.centre_max.x,
-                      reversed),
-          bounce_into(from.y + travel * std::sin(walk.heading), m.centre_min.y, m.centre_max.y,
-                      reversed),
+  return {bounce_into(from.x + travel * walk.heading_x, m.centre_min.x, m.centre_max.x, reversed),
+          bounce_into(from.y + travel * walk.heading_y, m.centre_min.y, m.centre_max.y, reversed),
           from.yaw};
 }
 
@@ -441,16 +450,23 @@ void move_obstacles(const Scenario& scenario, SimState& state, double dt) {
     }
     RandomWalkState& walk = state.walks[k];
     Pose2& pose = state.obstacle_poses[k];
-    const double c = std::cos(walk.heading), s = std::sin(walk.heading);
     bool flip_x = false, flip_y = false;
-    pose.x = bounce_into(pose.x + walk.speed * dt * c, m.centre_min.x, m.centre_max.x, flip_x);
-    pose.y = bounce_into(pose.y + walk.speed * dt * s, m.centre_min.y, m.centre_max.y, flip_y);
-    walk.heading =
-        wrap_angle(std::atan2(flip_y ? -s : s, flip_x ? -c : c) + walk.turn_rate * dt);
+    pose.x = bounce_into(pose.x + walk.speed * dt * walk.heading_x, m.centre_min.x,
+                         m.centre_max.x, flip_x);
+    pose.y = bounce_into(pose.y + walk.speed * dt * walk.heading_y, m.centre_min.y,
+                         m.centre_max.y, flip_y);
+    // Reflected at the border, then turned (the direction kept a unit vector).
+    const double cx = flip_x ? -walk.heading_x : walk.heading_x;
+    const double cy = flip_y ? -walk.heading_y : walk.heading_y;
+    const double hx = walk.turn_cos * cx - walk.turn_sin * cy;
+    const double hy = walk.turn_sin * cx + walk.turn_cos * cy;
+    const double unit = 1.0 / std::sqrt(hx * hx + hy * hy);
+    walk.heading_x = hx * unit;
+    walk.heading_y = hy * unit;
     walk.next_change -= dt;
     if (walk.next_change <= 1e-9) {
       const Motion& motion = scenario.obstacles[static_cast<std::size_t>(m.obstacle)].motion;
-      draw_walk(motion, walk, state.walk_rng);
+      draw_walk(motion, dt, walk, state.walk_rng);
       walk.next_change += motion.change_interval;
     }
   }
@@ -470,8 +486,9 @@ double first_moving_contact(const Scenario& scenario, const SimState& state, Pos
     const MoverGeometry& m = list[k];
     const double travel = robot_travel + m.speed_bound * dt;
     const Pose2 at = state.obstacle_poses[k];
-    const double gap = std::hypot(start.x - at.x, start.y - at.y) - radius - m.bound;
-    if (gap > travel) continue;
+    const double reach = travel + radius + m.bound;
+    const double dx = start.x - at.x, dy = start.y - at.y;
+    if (dx * dx + dy * dy > reach * reach) continue;  // cannot touch within the step
     const int n = std::max(1, static_cast<int>(std::ceil(travel / kMovingSubstepTravel)));
     for (int j = 1; j <= n; ++j) {
       const double tau = dt * j / n;
@@ -509,8 +526,10 @@ void reset_state(const Scenario& scenario, SimState& state, Pose2 pose, Rng& rng
     for (std::size_t k = 0; k < list.size(); ++k) {
       if (list[k].type != Motion::Type::kRandomWalk) continue;
       const Motion& motion = scenario.obstacles[static_cast<std::size_t>(list[k].obstacle)].motion;
-      state.walks[k].heading = state.walk_rng.uniform(-kPi, kPi);
-      draw_walk(motion, state.walks[k], state.walk_rng);
+      const double heading = state.walk_rng.uniform(-kPi, kPi);
+      state.walks[k].heading_x = std::cos(heading);
+      state.walks[k].heading_y = std::sin(heading);
+      draw_walk(motion, scenario.sim.dt, state.walks[k], state.walk_rng);
       state.walks[k].next_change = motion.change_interval;
     }
   }

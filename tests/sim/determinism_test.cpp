@@ -97,7 +97,7 @@ TEST(Determinism, MovingSceneSameSeedSameTrajectory) {
 
 TEST(Determinism, MovingSceneHashIsStable) {
   const std::uint64_t hash = scripted_run_hash(moving_scene(), 0.01);
-  EXPECT_EQ(hash, 0xd1cf654c8c269dc9ULL) << std::hex << "hash 0x" << hash;
+  EXPECT_EQ(hash, 0xa16f37a99469f7e7ULL) << std::hex << "hash 0x" << hash;
 }
 
 }  // namespace

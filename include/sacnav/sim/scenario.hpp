@@ -117,6 +117,7 @@ struct MoverGeometry {
   double bound{0.0};           ///< metres: the shape lies within this distance of its centre
   double speed_bound{0.0};     ///< m/s: no point of the shape moves faster
   Pose2 start;                 ///< centre and yaw at t = 0
+  double start_cos{1.0}, start_sin{0.0};  ///< of start.yaw (boxes that do not rotate keep it)
   Vec2 centre_min, centre_max;  ///< linear, random walk: where the centre may go (metres)
   int path_first{0};           ///< waypoints: the closed path's points in SceneGeometry::path_*
   int path_count{0};

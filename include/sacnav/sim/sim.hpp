@@ -17,9 +17,11 @@ struct Action {
 
 /// Per-episode state of a random walk (SimState::walks).
 struct RandomWalkState {
-  double heading{0.0};      ///< radians, direction of travel
+  double heading_x{1.0};    ///< unit direction of travel, x
+  double heading_y{0.0};    ///< unit direction of travel, y
   double speed{0.0};        ///< m/s
-  double turn_rate{0.0};    ///< rad/s
+  double turn_cos{1.0};     ///< cosine of the turn per control period (turn rate x dt)
+  double turn_sin{0.0};     ///< sine of the turn per control period
   double next_change{0.0};  ///< seconds until speed and turn rate are drawn again
 };
 
