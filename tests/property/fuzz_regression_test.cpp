@@ -28,7 +28,12 @@ TEST(FuzzRegression, MalformedYamlDoesNotMakeEndlessDocuments) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).find("nodes"), std::string::npos) << e.what();
   }
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr double kLimit = 2.5;  // sanitizer builds parse several times slower
+#else
+  constexpr double kLimit = 0.5;
+#endif
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), kLimit);
   // The same in a config file.
   EXPECT_NO_FATAL_FAILURE({
     try {

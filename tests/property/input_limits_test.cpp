@@ -24,9 +24,18 @@ const std::string kHead =
     "name: limits\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.0, y: 0.0}\n"
     "goal: {x: 1.0, y: 0.0}\n";
 
-// Runs `load`, expects an InputError whose text holds `needle`, within `seconds`.
+// Sanitizer builds (the asan preset) run the parsers several times slower.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSlowdown = 5.0;
+#else
+constexpr double kSlowdown = 1.0;
+#endif
+
+// Runs `load`, expects an InputError whose text holds `needle`, within `seconds` (times the
+// sanitizer slowdown).
 void expect_refused(const std::function<void()>& load, const std::string& needle,
                     double seconds = 5.0) {
+  seconds *= kSlowdown;
   const auto start = std::chrono::steady_clock::now();
   try {
     load();

@@ -52,6 +52,7 @@ TEST_P(WriteFault, ThrowsNamingTheStepAndKeepsThePreviousFile) {
   const std::string dir = folder(std::to_string(static_cast<int>(GetParam().step)));
   const std::string path = dir + "/state.bin";
   write_file_atomic(path, "previous contents");
+  const int descriptors = files_in("/proc/self/fd");
   testing::set_write_fault_injection(GetParam().step);
   try {
     write_file_atomic(path, std::string(10000, 'x'));
@@ -61,6 +62,7 @@ TEST_P(WriteFault, ThrowsNamingTheStepAndKeepsThePreviousFile) {
     EXPECT_NE(what.find(GetParam().message), std::string::npos) << what;
     EXPECT_NE(what.find(path), std::string::npos) << what;
   }
+  EXPECT_EQ(files_in("/proc/self/fd"), descriptors) << "a file descriptor leaked";
   EXPECT_EQ(read_text_file(path), "previous contents");
   EXPECT_EQ(files_in(dir), 1) << "a temporary file was left behind";
   // The hook fires once: the next write goes through.
