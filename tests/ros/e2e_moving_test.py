@@ -120,15 +120,24 @@ def run(args, port, procs, outcome):
     sim_log = procs.log_tail("sim", 400)
 
     # The independent check: the robot's odometry against the person's marker poses.
+    state = status().get("state")
     with lock:
         odom, person, collisions = list(seen["odom"]), list(seen["person"]), seen["collisions"]
-        state = status().get("state")
     if len(person) < 20 or len(odom) < 20:
         raise base.Failure("too few samples: %d odometry, %d person markers" % (len(odom), len(person)))
-    ys = [y for _, _, y in person]
-    if not (min(ys) < -0.3 and max(ys) > 0.3):
-        raise base.Failure("the person did not cross the robot's path (y from %.2f to %.2f)"
-                           % (min(ys), max(ys)))
+    # The person moved and came onto the straight line from start to goal (the robot's path).
+    sx, sy = float(scene["start"]["x"]), float(scene["start"]["y"])
+
+    def to_line(px, py):
+        ex, ey = gx - sx, gy - sy
+        f = max(0.0, min(1.0, ((px - sx) * ex + (py - sy) * ey) / (ex * ex + ey * ey)))
+        return math.hypot(px - (sx + f * ex), py - (sy + f * ey))
+    travel = math.hypot(max(p[1] for p in person) - min(p[1] for p in person),
+                        max(p[2] for p in person) - min(p[2] for p in person))
+    on_line = min(to_line(px, py) for _, px, py in person)
+    if travel < 0.5 or on_line > mover_radius:
+        raise base.Failure("the person did not cross the robot's path (moved %.2f m, came within "
+                           "%.2f m of the start-goal line)" % (travel, on_line))
     gap = float("inf")
     j = 0
     for t, x, y in odom:
@@ -140,7 +149,7 @@ def run(args, port, procs, outcome):
     last = odom[-1]
     outcome.update({"state": state, "collision_reports": collisions, "simulated_s": elapsed,
                     "min_gap_m": gap, "goal_distance_m": math.hypot(last[1] - gx, last[2] - gy),
-                    "person_y_range": [min(ys), max(ys)]})
+                    "person_travel_m": travel, "person_to_line_m": on_line})
     logged = "collision with a moving obstacle" in sim_log
     # One marker period (0.1 s) of the person's 0.3 m/s: pairing odometry with markers is only
     # good to a few centimetres.
