@@ -28,7 +28,6 @@ namespace sacnav::apps {
 
 namespace {
 
-
 /// A few held-out test worlds (scenarios/test), one per family, driven by the generalist.
 const char* const kDemoTestWorlds[] = {"cellular-900000", "clutter-901000", "traps-902000",
                                        "rooms-903000", "mixed-904000"};
@@ -97,9 +96,8 @@ void add_demo_command(CLI::App& app) {
       image.write_png(a->out + "/scenes/" + name + ".png");
       std::printf(
           "  %-14s %.0f x %.0f m, %2zu obstacles, start (%.1f, %.1f) -> goal (%.1f, %.1f)\n",
-          name.c_str(),
-          s.arena_width, s.arena_height, s.obstacles.size(), s.start.x, s.start.y, s.goal.x,
-          s.goal.y);
+          name.c_str(), s.arena_width, s.arena_height, s.obstacles.size(), s.start.x, s.start.y,
+          s.goal.x, s.goal.y);
     }
 
     // 2. The committed policies, evaluated from the fixed start of each scene.
@@ -119,8 +117,7 @@ void add_demo_command(CLI::App& app) {
       }
       make_folders(out);
       if (run_self(args, out + "/eval.log") != 0) {
-        std::printf("  %-14s evaluation failed (see %s/eval.log)\n", name.c_str(),
-                    out.c_str());
+        std::printf("  %-14s evaluation failed (see %s/eval.log)\n", name.c_str(), out.c_str());
         ++failures;
         continue;
       }
@@ -128,8 +125,8 @@ void add_demo_command(CLI::App& app) {
       const auto& m = result["episodes"][0]["metrics"];
       std::printf(
           "  %-14s %-28s %-9s %4d steps, %5.2f m path, min clearance %.3f m -> %s/paths.png\n",
-          name.c_str(), learned ? ("policy " + name + ".sacnav").c_str()
-                  : "no policy committed: DWA",
+          name.c_str(),
+          learned ? ("policy " + name + ".sacnav").c_str() : "no policy committed: DWA",
           m["outcome"].get<std::string>().c_str(), m["steps"].get<int>(),
           m["path_length"].get<double>(), m["min_clearance"].get<double>(), out.c_str());
     }
@@ -144,7 +141,8 @@ void add_demo_command(CLI::App& app) {
     } else {
       std::vector<std::string> worlds;
       for (const std::string& name : scenes) worlds.push_back(a->scenes + "/" + name + ".yaml");
-      for (const char* name : kDemoTestWorlds) worlds.push_back(a->test_worlds + "/" + name + ".yaml");
+      for (const char* name : kDemoTestWorlds)
+        worlds.push_back(a->test_worlds + "/" + name + ".yaml");
       for (const std::string& world : worlds) {
         const std::string name = world.substr(world.find_last_of('/') + 1, std::string::npos);
         const std::string stem = name.substr(0, name.size() - 5);
@@ -159,10 +157,11 @@ void add_demo_command(CLI::App& app) {
         }
         const auto result = nlohmann::json::parse(read_text_file(out + "/eval.json"));
         const auto& m = result["episodes"][0]["metrics"];
-        std::printf("  %-16s %-9s %4d steps, %5.2f m path (shortest %5.2f m), SPL %.2f -> %s/paths.png\n",
-                    stem.c_str(), m["outcome"].get<std::string>().c_str(), m["steps"].get<int>(),
-                    m["path_length"].get<double>(), m["shortest_path_length"].get<double>(),
-                    m["spl"].get<double>(), out.c_str());
+        std::printf(
+            "  %-16s %-9s %4d steps, %5.2f m path (shortest %5.2f m), SPL %.2f -> %s/paths.png\n",
+            stem.c_str(), m["outcome"].get<std::string>().c_str(), m["steps"].get<int>(),
+            m["path_length"].get<double>(), m["shortest_path_length"].get<double>(),
+            m["spl"].get<double>(), out.c_str());
       }
     }
 

@@ -42,7 +42,7 @@ struct EvalArgs {
   int max_steps{EnvConfig{}.max_steps};
   bool no_trajectories{false};
   bool pictures{false};
-  bool animate{false};   ///< --animate: animated GIFs through tools/animate.py
+  bool animate{false};     ///< --animate: animated GIFs through tools/animate.py
   int animate_episode{0};  ///< --animate-episode
   CLI::Option* episodes_option{nullptr};
   CLI::Option* sampled_option{nullptr};
@@ -133,8 +133,7 @@ void print_worlds_summary(const WorldsResult& r) {
               r.policy_sensor ? "the policy's" : "each world's own");
   if (r.policy_sensor) {
     std::printf("sensor: %d beams, %.1f to %.1f deg, range %.2f m (from the policy)\n",
-                r.sensor.beams, r.sensor.angle_min_deg, r.sensor.angle_max_deg,
-                r.sensor.range_max);
+                r.sensor.beams, r.sensor.angle_min_deg, r.sensor.angle_max_deg, r.sensor.range_max);
   }
   auto short_rate = [](const ProportionSummary& p) {
     if (p.n == 0) return std::string("-");
@@ -222,8 +221,8 @@ void animate_episode(const std::string& eval_json, const std::string& world, int
   interpreters.push_back("python3");
   int code = 1;
   for (const std::string& python : interpreters) {
-    std::vector<std::string> args = {python, script, eval_json, "-o", out, "--episode",
-                                     std::to_string(episode)};
+    std::vector<std::string> args = {
+        python, script, eval_json, "-o", out, "--episode", std::to_string(episode)};
     if (!world.empty()) {
       args.push_back("--world");
       args.push_back(world);
@@ -273,7 +272,8 @@ void run_one_world(const EvalArgs& args, const std::string& path) {
       render_paths(*scenario, result, png_path);
       std::printf("wrote %s\n", png_path.c_str());
     }
-    if (args.animate) animate_episode(json_path, "", args.animate_episode, args.out + "/animation.gif");
+    if (args.animate)
+      animate_episode(json_path, "", args.animate_episode, args.out + "/animation.gif");
   }
 }
 
@@ -328,7 +328,8 @@ void run_eval(const EvalArgs& args) {
     throw InputError("sacnav eval: give exactly one of --planner apf|dwa or --policy FILE");
   }
   if (args.animate && (args.out.empty() || args.no_trajectories)) {
-    throw InputError("option --animate: needs --out DIR and the trajectories (no --no-trajectories)");
+    throw InputError(
+        "option --animate: needs --out DIR and the trajectories (no --no-trajectories)");
   }
   if (args.animate_episode < 0) {
     throw InputError("option --animate-episode: must be >= 0, got " +

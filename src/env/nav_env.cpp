@@ -76,7 +76,8 @@ void NavEnv::set_scenario(std::shared_ptr<const Scenario> scenario) {
 void NavEnv::adopt_scenario(std::shared_ptr<const Scenario> scenario) {
   // The preset's sensor: a private copy of the scene where it differs from the scene's lidar.
   const LidarConfig lidar = observation_lidar(config_.observation, scenario->lidar);
-  if (lidar.beams != scenario->lidar.beams || lidar.angle_min_deg != scenario->lidar.angle_min_deg ||
+  if (lidar.beams != scenario->lidar.beams ||
+      lidar.angle_min_deg != scenario->lidar.angle_min_deg ||
       lidar.angle_max_deg != scenario->lidar.angle_max_deg ||
       lidar.range_max != scenario->lidar.range_max) {
     auto copy = std::make_shared<Scenario>(*scenario);
@@ -125,7 +126,8 @@ void NavEnv::sample_start_goal() {
   // Rejection sampling: uniform over the arena, kept if free (with the clearance) of every
   // obstacle present at time 0 (start) or ever (goal), and at least min_separation apart.
   constexpr int kAttempts = 10000;
-  if (config_.fixed_pair_probability > 0.0 && rng_.uniform(0.0, 1.0) < config_.fixed_pair_probability) {
+  if (config_.fixed_pair_probability > 0.0 &&
+      rng_.uniform(0.0, 1.0) < config_.fixed_pair_probability) {
     start_ = s.start;
     goal_ = s.goal;
     return;

@@ -10,9 +10,9 @@ namespace sacnav {
 
 void ObservationConfig::visit(FieldVisitor& v) {
   const ObservationPreset before = preset;
-  v.enumeration("preset", preset,
-                {{"paper", ObservationPreset::kPaper},
-                 {"generalist", ObservationPreset::kGeneralist}});
+  v.enumeration(
+      "preset", preset,
+      {{"paper", ObservationPreset::kPaper}, {"generalist", ObservationPreset::kGeneralist}});
   // A reader that changed the preset starts the remaining fields from the preset's values.
   if (preset != before) *this = observation_preset(preset);
   v.field("lidar_beams", lidar_beams, "rays (0 = the scene's lidar)");
@@ -52,7 +52,8 @@ void validate_observation_config(const ObservationConfig& c, const std::string& 
     throw InputError(source + ": key 'observation." + key + "': " + what + ", got " +
                      std::to_string(value));
   };
-  if (c.lidar_beams < 0 || c.lidar_beams > 4096) bad("lidar_beams", "must be in [0, 4096]", c.lidar_beams);
+  if (c.lidar_beams < 0 || c.lidar_beams > 4096)
+    bad("lidar_beams", "must be in [0, 4096]", c.lidar_beams);
   if (!(c.fov_deg >= 0.0 && c.fov_deg <= 360.0)) bad("fov_deg", "must be in [0, 360]", c.fov_deg);
   if (!(c.range_max >= 0.0)) bad("range_max", "must be >= 0", c.range_max);
   if (c.sectors < 0) bad("sectors", "must be >= 0", c.sectors);
@@ -90,9 +91,8 @@ void apply_observation_sensor(const ObservationConfig& c, Scenario& scenario) {
   scenario.compile();
 }
 
-ObservationEncoder::ObservationEncoder(const ObservationConfig& config, int rays,
-                                       double range_max, double distance_scale,
-                                       const RobotConfig& robot)
+ObservationEncoder::ObservationEncoder(const ObservationConfig& config, int rays, double range_max,
+                                       double distance_scale, const RobotConfig& robot)
     : config_(config), rays_(rays), range_max_(range_max), robot_(robot) {
   SACNAV_DEMAND(rays > 0 && range_max > 0.0);
   sectors_ = config.sectors > 0 ? std::min(config.sectors, rays) : rays;

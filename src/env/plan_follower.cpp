@@ -55,8 +55,9 @@ Vec2 PlanFollower::subgoal(Vec2 p, double lookahead, double window) {
     const double len = std::sqrt(len2);
     // On the segment of the last projection, only the part ahead of it.
     const double t_low =
-        k == segment_ ? std::clamp((progress_ - cumulative_[static_cast<std::size_t>(k)]) / len, 0.0, 1.0)
-                      : 0.0;
+        k == segment_
+            ? std::clamp((progress_ - cumulative_[static_cast<std::size_t>(k)]) / len, 0.0, 1.0)
+            : 0.0;
     // Never beyond `window` metres of path ahead of the last projection.
     const double t_high = std::clamp(
         (progress_ + window - cumulative_[static_cast<std::size_t>(k)]) / len, t_low, 1.0);

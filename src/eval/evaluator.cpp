@@ -81,8 +81,8 @@ Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
     trajectory.actions.push_back({state.omega, state.v});
     trajectory.poses.push_back(state.pose);
     trajectory.times.push_back(state.time);
-    trajectory.obstacle_poses.insert(trajectory.obstacle_poses.end(),
-                                     state.obstacle_poses.begin(), state.obstacle_poses.end());
+    trajectory.obstacle_poses.insert(trajectory.obstacle_poses.end(), state.obstacle_poses.begin(),
+                                     state.obstacle_poses.end());
     if (result.outcome != Outcome::kRunning) {
       trajectory.outcome = result.outcome;
       trajectory.collision_moving =
@@ -192,9 +192,9 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
         if (plan.found) e.set_global_plan(plan.points, config.plan_lookahead);
       };
       const bool planned = config.global_plan == "shortest";
-      record.trajectory = run_episode(env, policy, record.seed,
-                                      planned ? std::function<void(NavEnv&)>(follow_plan)
-                                              : std::function<void(NavEnv&)>());
+      record.trajectory = run_episode(
+          env, policy, record.seed,
+          planned ? std::function<void(NavEnv&)>(follow_plan) : std::function<void(NavEnv&)>());
       record.start = record.trajectory.poses.front();
       record.goal = record.trajectory.goal;
       reference.shortest_path_length =

@@ -51,7 +51,8 @@ class ByteReader {
   }
   void bytes(void* out, std::size_t count) {
     need(count);
-    std::memcpy(out, data_ + pos_, count);
+    // memcpy with a null pointer (an empty vector's data()) is undefined even for 0 bytes.
+    if (count > 0) std::memcpy(out, data_ + pos_, count);
     pos_ += count;
   }
   /// Reads a length-prefixed array; `expected` (if >= 0) must match the stored length.

@@ -90,17 +90,18 @@ void save_policy_file(const std::string& path, const PolicyFile& file) {
   header["activation"] = "relu";
   header["action_dim"] = file.action_dim;
   const ObservationConfig& o = file.observation;
-  header["observation"] = {{"preset", observation_preset_name(o.preset)},
-                           {"beams", file.beams},
-                           {"angle_min_deg", file.angle_min_deg},
-                           {"angle_max_deg", file.angle_max_deg},
-                           {"range_max", file.range_max},
-                           {"distance_scale", file.distance_scale},
-                           {"sectors", o.sectors > 0 ? std::min(o.sectors, file.beams) : file.beams},
-                           {"saturating_distance", o.saturating_distance},
-                           {"goal_sincos", o.goal_sincos},
-                           {"previous_action", o.previous_action},
-                           {"stacked_scans", o.stacked_scans}};
+  header["observation"] = {
+      {"preset", observation_preset_name(o.preset)},
+      {"beams", file.beams},
+      {"angle_min_deg", file.angle_min_deg},
+      {"angle_max_deg", file.angle_max_deg},
+      {"range_max", file.range_max},
+      {"distance_scale", file.distance_scale},
+      {"sectors", o.sectors > 0 ? std::min(o.sectors, file.beams) : file.beams},
+      {"saturating_distance", o.saturating_distance},
+      {"goal_sincos", o.goal_sincos},
+      {"previous_action", o.previous_action},
+      {"stacked_scans", o.stacked_scans}};
   header["action"] = {{"low", file.action_low}, {"high", file.action_high}};
   header["metadata"] = nlohmann::json::parse(file.metadata_json);
   const std::string text = header.dump();
@@ -190,7 +191,8 @@ PolicyFile parse_policy_file(const std::string& bytes, const std::string& source
                     static_cast<std::size_t>(file.actor.sizes[l + 1]) * sizeof(float);
   }
   if (weight_bytes > r.remaining()) {
-    throw InputError(source + ": policy file truncated: " + std::to_string(file.actor.sizes.size()) +
+    throw InputError(source +
+                     ": policy file truncated: " + std::to_string(file.actor.sizes.size()) +
                      " layer sizes need " + std::to_string(weight_bytes) + " bytes of weights, " +
                      std::to_string(r.remaining()) + " left");
   }
@@ -260,8 +262,7 @@ MlpPolicy::MlpPolicy(PolicyFile file) : file_(std::move(file)) {
   encoder_ = make_encoder(file_);
   if (encoder_.size() != file_.actor.sizes.front()) {
     throw InputError("policy: the observation makes " + std::to_string(encoder_.size()) +
-                     " inputs but the network takes " +
-                     std::to_string(file_.actor.sizes.front()));
+                     " inputs but the network takes " + std::to_string(file_.actor.sizes.front()));
   }
   const int widest = *std::max_element(file_.actor.sizes.begin(), file_.actor.sizes.end());
   input_.assign(static_cast<std::size_t>(file_.actor.sizes.front()), 0.0f);

@@ -32,7 +32,8 @@ const char* control_state_name(ControlState state) {
   return "unknown";
 }
 
-void check_policy_sensor(const Policy& policy, const LidarConfig& lidar, const std::string& source) {
+void check_policy_sensor(const Policy& policy, const LidarConfig& lidar,
+                         const std::string& source) {
   LidarConfig trained;
   if (!policy.required_lidar(trained)) return;
   auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6; };

@@ -57,7 +57,7 @@ TEST(ObservationEncoder, GeneralistLayoutSectorsStackAndAction) {
   Observation a = raw(108, 1.0);
   encoder.push(a, Action{});
   encoder.write(x.data());
-  EXPECT_FLOAT_EQ(x[0], static_cast<float>(1.0 / 3.5));                // min of rays 0..2
+  EXPECT_FLOAT_EQ(x[0], static_cast<float>(1.0 / 3.5));                  // min of rays 0..2
   EXPECT_FLOAT_EQ(x[35], static_cast<float>((1.0 + 0.01 * 105) / 3.5));  // min of rays 105..107
   EXPECT_FLOAT_EQ(x[36], x[0]);
   EXPECT_FLOAT_EQ(x[72], x[0]);
@@ -86,8 +86,8 @@ TEST(ObservationEncoder, GeneralistLayoutSectorsStackAndAction) {
 }
 
 TEST(ObservationConfig, PresetKeyStartsFromThePresetAndLaterKeysOverride) {
-  const auto c = config_from_yaml_text<ObservationConfig>(
-      "preset: generalist\nstacked_scans: 2\n", "obs.yaml");
+  const auto c = config_from_yaml_text<ObservationConfig>("preset: generalist\nstacked_scans: 2\n",
+                                                          "obs.yaml");
   EXPECT_EQ(c.preset, ObservationPreset::kGeneralist);
   EXPECT_EQ(c.sectors, 36);
   EXPECT_EQ(c.stacked_scans, 2);
@@ -137,7 +137,7 @@ TEST(NavEnvObservation, GeneralistEnvSimulatesItsOwnSensorAndSeesBehind) {
   // Sector 0 covers -180 .. -170 deg: the box face is 0.4 m behind the centre.
   EXPECT_NEAR(x[0], 0.4 / 3.5, 1e-5);
   EXPECT_NEAR(x[110], 2.0 / 4.0, 1e-6);  // D / (D + 2 m), D = 2
-  EXPECT_FLOAT_EQ(x[112], -1.0f);         // v = 0 after reset
+  EXPECT_FLOAT_EQ(x[112], -1.0f);        // v = 0 after reset
   env.step({0.0, 0.34});
   env.normalized_observation(x.data());
   EXPECT_FLOAT_EQ(x[112], 1.0f);  // the applied command

@@ -340,9 +340,9 @@ TEST(ControlCorePlan, PolicySeesTheSubgoalAndTheGoalIsThePlansEnd) {
   const int resets = policy.resets;
   const ControlOutput out = core.tick(0.01);
   EXPECT_EQ(out.state, ControlState::kDriving);
-  EXPECT_NEAR(policy.seen.goal_distance, 0.5, 1e-9);     // the sub-goal (0, 0.5)
-  EXPECT_NEAR(policy.seen.goal_angle, kPi / 2, 1e-9);     // to the left
-  EXPECT_NEAR(out.goal_distance, 2.0, 1e-9);              // the real goal
+  EXPECT_NEAR(policy.seen.goal_distance, 0.5, 1e-9);   // the sub-goal (0, 0.5)
+  EXPECT_NEAR(policy.seen.goal_angle, kPi / 2, 1e-9);  // to the left
+  EXPECT_NEAR(out.goal_distance, 2.0, 1e-9);           // the real goal
   // The same plan again keeps the policy's memory; a plan to a new goal resets it.
   core.set_plan({{0, 0}, {0, 1}, {2, 1}, {2, 0}});
   EXPECT_EQ(policy.resets, resets);

@@ -26,11 +26,11 @@ struct ObservationConfig {
   /// Reading `preset` from YAML resets every other field to that preset's values; keys after it
   /// override single fields.
   ObservationPreset preset{ObservationPreset::kPaper};
-  int lidar_beams{0};              ///< rays simulated; 0 = the scene's lidar
-  double fov_deg{0.0};             ///< degrees, centred on the heading; 0 = the scene's lidar
-  double range_max{0.0};           ///< metres; 0 = the scene's lidar
-  int sectors{0};                  ///< range inputs per scan (min over rays); 0 = one per ray
-  double distance_scale{0.0};      ///< metres; 0 = the arena diagonal (paper)
+  int lidar_beams{0};               ///< rays simulated; 0 = the scene's lidar
+  double fov_deg{0.0};              ///< degrees, centred on the heading; 0 = the scene's lidar
+  double range_max{0.0};            ///< metres; 0 = the scene's lidar
+  int sectors{0};                   ///< range inputs per scan (min over rays); 0 = one per ray
+  double distance_scale{0.0};       ///< metres; 0 = the arena diagonal (paper)
   bool saturating_distance{false};  ///< D / (D + scale) instead of min(D / scale, 1)
   bool goal_sincos{false};          ///< (sin, cos) of the goal angle instead of angle / pi
   bool previous_action{false};      ///< append the last command in [-1, 1]^2
