@@ -257,7 +257,8 @@ void add_train_command(CLI::App& app) {
   for (const std::string& a : algorithm_names()) algos += (algos.empty() ? "" : " | ") + a;
   cmd->add_option("--algo", c.algo, algos + " (unknown values: exit 2)")->capture_default_str();
   cmd->add_option("--env", c.env, "nav (needs --scenario) | pendulum")->capture_default_str();
-  cmd->add_option("--scenario", c.scenario, "scenario file, folder or comma-separated list (env nav)");
+  cmd->add_option("--scenario", c.scenario,
+                  "scenario file, folder or comma-separated list (env nav)");
   cmd->add_option("--config", args->config_file, "YAML file with training settings (TrainConfig)");
   cmd->add_option("--seed", c.seed, "seed of every random stream")->capture_default_str();
   cmd->add_option("--episodes", c.episodes, "budget in episodes");

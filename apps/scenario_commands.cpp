@@ -106,7 +106,8 @@ void run_generate(const GenerateArgs& a) {
   if (!a.config_file.empty()) config = config_from_yaml_file<GeneratorConfig>(a.config_file);
   if (!a.family.empty()) set_generator_parameter(config, "family=" + a.family);
   if (a.moving >= 0) set_generator_parameter(config, "moving.count=" + std::to_string(a.moving));
-  if (a.moving < -1) throw InputError("option --moving: must be >= 0, got " + std::to_string(a.moving));
+  if (a.moving < -1)
+    throw InputError("option --moving: must be >= 0, got " + std::to_string(a.moving));
   for (const std::string& assignment : a.assignments) set_generator_parameter(config, assignment);
   validate_generator_config(config, a.config_file.empty() ? "generator" : a.config_file);
   if (a.count < 1 || a.count > 1000000) {
@@ -168,8 +169,9 @@ void add_scenario_commands(CLI::App& app) {
       "Write procedurally generated, solvable worlds (DIR/<name>.yaml, DIR/worlds.csv, "
       "DIR/generator.yaml); world i uses seed N+i");
   auto g = std::make_shared<GenerateArgs>();
-  generate->add_option("--family", g->family,
-                       "cellular, clutter, traps, rooms or mixed (default: the config's, cellular)");
+  generate->add_option(
+      "--family", g->family,
+      "cellular, clutter, traps, rooms or mixed (default: the config's, cellular)");
   generate->add_option("--count", g->count, "Number of worlds")->required();
   generate->add_option("--seed", g->seed, "Seed of the first world")->required();
   generate->add_option("--out", g->out, "Output folder")->required();
@@ -202,7 +204,8 @@ void add_scenario_commands(CLI::App& app) {
   sense->add_option("--seed", s->seed,
                     "Episode seed: the random walks' draws and the lidar noise (default 0)");
   sense->callback([s] {
-    if (s->seed < 0) throw InputError("option --seed: must be >= 0, got " + std::to_string(s->seed));
+    if (s->seed < 0)
+      throw InputError("option --seed: must be >= 0, got " + std::to_string(s->seed));
     run_sense(s->file, s->pose, s->time, static_cast<std::uint64_t>(s->seed));
   });
 

@@ -205,8 +205,9 @@ const int kRegistered = [] {
   }
   // BM_SimStepDense/<world>: the simulator step alone (no env, no resets but after collisions).
   for (int w = 0; w < 2; ++w) {
-    benchmark::RegisterBenchmark((std::string("BM_SimStepDense/") + (w == 0 ? "cellular" : "clutter")).c_str(),
-                                 [w](benchmark::State& st) { dense_sim_steps(st, w); })
+    benchmark::RegisterBenchmark(
+        (std::string("BM_SimStepDense/") + (w == 0 ? "cellular" : "clutter")).c_str(),
+        [w](benchmark::State& st) { dense_sim_steps(st, w); })
         ->MinWarmUpTime(0.2);
   }
   benchmark::RegisterBenchmark("BM_EnvStepMoving/mixed_1+10", moving_env_steps)->MinWarmUpTime(0.2);

@@ -40,14 +40,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   switch (data[0] % 4) {
     case 0:
-      check<sacnav::EnvConfig>(text, [](const sacnav::EnvConfig& c) {
-        sacnav::validate_env_config(c, "fuzz.yaml");
-      });
+      check<sacnav::EnvConfig>(
+          text, [](const sacnav::EnvConfig& c) { sacnav::validate_env_config(c, "fuzz.yaml"); });
       break;
     case 1:
-      check<sacnav::EvalConfig>(text, [](const sacnav::EvalConfig& c) {
-        sacnav::validate_eval_config(c, "fuzz.yaml");
-      });
+      check<sacnav::EvalConfig>(
+          text, [](const sacnav::EvalConfig& c) { sacnav::validate_eval_config(c, "fuzz.yaml"); });
       break;
     case 2:
       check<sacnav::GeneratorConfig>(text, [](const sacnav::GeneratorConfig& c) {

@@ -52,7 +52,8 @@ Scenario dense_world() {
 }
 
 std::shared_ptr<const Scenario> load(int index) {
-  if (std::string(kScenes[index]) == "dense") return std::make_shared<const Scenario>(dense_world());
+  if (std::string(kScenes[index]) == "dense")
+    return std::make_shared<const Scenario>(dense_world());
   return std::make_shared<const Scenario>(load_scenario(
       std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/" + kScenes[index] + ".yaml"));
 }
@@ -98,7 +99,8 @@ void geodesic_lookup(benchmark::State& state, int scene) {
   Rng rng(7);
   std::vector<Vec2> points(4096);
   for (Vec2& p : points) {
-    p = {(rng.uniform() - 0.5) * scenario->arena_width, (rng.uniform() - 0.5) * scenario->arena_height};
+    p = {(rng.uniform() - 0.5) * scenario->arena_width,
+         (rng.uniform() - 0.5) * scenario->arena_height};
   }
   std::size_t k = 0;
   for (auto _ : state) {
@@ -143,9 +145,9 @@ void geodesic_error(benchmark::State& state, int scene) {
 const bool registered = [] {
   for (int s = 0; s < kSceneCount; ++s) {
     const std::string scene = kScenes[s];
-    benchmark::RegisterBenchmark(("BM_GeodesicBuild/" + scene).c_str(),
-                                 [s](benchmark::State& st) { geodesic_build(st, s); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_GeodesicBuild/" + scene).c_str(), [s](benchmark::State& st) {
+      geodesic_build(st, s);
+    })->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_GeodesicSetGoal/" + scene).c_str(),
                                  [s](benchmark::State& st) { geodesic_set_goal(st, s); })
         ->Unit(benchmark::kMillisecond);

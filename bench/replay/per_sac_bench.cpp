@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "sacnav/core/rng.hpp"
+#include "sacnav/rl/agents/sac_agent.hpp"
 #include "sacnav/rl/replay/prioritized_replay.hpp"
 #include "sacnav/rl/replay/replay_buffer.hpp"
-#include "sacnav/rl/agents/sac_agent.hpp"
 
 namespace sacnav {
 namespace {

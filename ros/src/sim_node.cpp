@@ -76,8 +76,8 @@ class SimNode {
         "sacnav_sim: scenario '%s' (%zu obstacles, %zu moving), %d-beam laser at %.1f Hz, step "
         "%.3f s, time scale %.2f%s",
         scenario_.name.c_str(), scenario_.obstacles.size(), scenario_.geometry.movers.size(),
-        config.laser.beams, config.laser.rate,
-        config.step_period, config.time_scale, config.publish_clock ? " (/clock)" : "");
+        config.laser.beams, config.laser.rate, config.step_period, config.time_scale,
+        config.publish_clock ? " (/clock)" : "");
   }
 
   /// Steps the simulator until shutdown (or `duration`), paced against the wall clock.

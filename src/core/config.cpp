@@ -126,8 +126,8 @@ std::string describe(const YAML::Node& node) {
 YAML::Node parse_yaml(const std::string& text, const std::string& source) {
   if (text.size() > kMaxYamlBytes) {
     throw InputError(source + ": " + std::to_string(text.size()) +
-                     " bytes is too large for a YAML file (limit " +
-                     std::to_string(kMaxYamlBytes) + " bytes)");
+                     " bytes is too large for a YAML file (limit " + std::to_string(kMaxYamlBytes) +
+                     " bytes)");
   }
   try {
     // Pass 1 counts nodes without building them; pass 2 builds the tree; pass 3 bounds the tree

@@ -74,7 +74,8 @@ void GeodesicField::rasterize(const Scenario& scenario, double time) {
   // Obstacles: only the nodes inside each inflated bounding box are tested.
   auto for_nodes_in_box = [&](double min_x, double min_y, double max_x, double max_y, auto&& test) {
     const int c0 = std::max(0, static_cast<int>(std::ceil((min_x - origin_.x) / cell_)));
-    const int c1 = std::min(columns_ - 1, static_cast<int>(std::floor((max_x - origin_.x) / cell_)));
+    const int c1 =
+        std::min(columns_ - 1, static_cast<int>(std::floor((max_x - origin_.x) / cell_)));
     const int r0 = std::max(0, static_cast<int>(std::ceil((min_y - origin_.y) / cell_)));
     const int r1 = std::min(rows_ - 1, static_cast<int>(std::floor((max_y - origin_.y) / cell_)));
     for (int row = r0; row <= r1; ++row) {
@@ -124,8 +125,8 @@ void GeodesicField::set_goal(Vec2 goal) {
 
 void GeodesicField::seed_goal() {
   // The goal's nearest node, clamped to the grid.
-  const int gc = std::clamp(static_cast<int>(std::lround((goal_.x - origin_.x) / cell_)), 0,
-                            columns_ - 1);
+  const int gc =
+      std::clamp(static_cast<int>(std::lround((goal_.x - origin_.x) / cell_)), 0, columns_ - 1);
   const int gr =
       std::clamp(static_cast<int>(std::lround((goal_.y - origin_.y) / cell_)), 0, rows_ - 1);
   const double seed_radius =
@@ -335,7 +336,8 @@ void GeodesicField::extend_into_blocked_nodes() {
   }
   for (int n = 0; n < count; ++n) {
     if (state_[n] == kKnown) continue;
-    field_[n] = arrival_[source_[n]] + cell_ * std::sqrt(static_cast<double>(squared_cells(n, source_[n])));
+    field_[n] =
+        arrival_[source_[n]] + cell_ * std::sqrt(static_cast<double>(squared_cells(n, source_[n])));
   }
 }
 
@@ -360,8 +362,8 @@ bool GeodesicField::reachable(Vec2 p) const {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
   const double u = std::clamp((p.x - origin_.x) / cell_, 0.0, static_cast<double>(columns_ - 1));
   const double v = std::clamp((p.y - origin_.y) / cell_, 0.0, static_cast<double>(rows_ - 1));
-  const int n = index(std::min(static_cast<int>(u), columns_ - 2),
-                      std::min(static_cast<int>(v), rows_ - 2));
+  const int n =
+      index(std::min(static_cast<int>(u), columns_ - 2), std::min(static_cast<int>(v), rows_ - 2));
   for (int m : {n, n + 1, n + columns_, n + columns_ + 1}) {
     if (state_[m] == kKnown) return true;
   }

@@ -61,8 +61,8 @@ std::string world_family(const std::string& world_name) {
 }
 
 WorldsResult evaluate_worlds(const std::vector<std::shared_ptr<const Scenario>>& worlds,
-                             Policy& policy, const EnvConfig& env_config,
-                             const EvalConfig& config, const WorldProgress& progress) {
+                             Policy& policy, const EnvConfig& env_config, const EvalConfig& config,
+                             const WorldProgress& progress) {
   return run_worlds(
       worlds, [&policy](const Scenario&) -> Policy& { return policy; }, env_config, config,
       progress);

@@ -14,7 +14,6 @@ namespace sacnav {
 
 namespace {
 
-
 /// YamlReader plus lists: list keys are looked up in the mapping of the current section and
 /// marked as consumed, so the reader's unknown-key check still covers them.
 class ExperimentYamlReader final : public ListFieldVisitor {

@@ -200,9 +200,9 @@ Obstacle read_obstacle(const YAML::Node& item, const std::string& source, const 
                        ".points': expected a list of [x, y], got " + detail::describe(points));
     }
     if (points.size() > kMaxPolygonPoints) {
-      throw InputError(source + ": key '" + body_path + ".points': " +
-                       std::to_string(points.size()) + " points, more than the limit of " +
-                       std::to_string(kMaxPolygonPoints));
+      throw InputError(source + ": key '" + body_path +
+                       ".points': " + std::to_string(points.size()) +
+                       " points, more than the limit of " + std::to_string(kMaxPolygonPoints));
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       o.polygon.points.push_back(
@@ -322,8 +322,7 @@ void build_grid(SceneGeometry& g, double hw, double hh) {
   fill(boxes, grid.edge_start, grid.edge_items, nullptr, nullptr);
   boxes.clear();
   for (const auto& p : g.polygons) boxes.push_back({p.min_x, p.min_y, p.max_x, p.max_y});
-  fill(boxes, grid.polygon_start, grid.polygon_items, &grid.polygon_first_i,
-       &grid.polygon_first_j);
+  fill(boxes, grid.polygon_start, grid.polygon_items, &grid.polygon_first_i, &grid.polygon_first_j);
   g.grid = std::move(grid);
 }
 
@@ -742,8 +741,10 @@ void validate_motion(const Scenario& s, const Obstacle& o, const std::string& ke
       return;
     }
     const std::string r = key + ".region";
-    if (!(m.region_min.x < m.region_max.x)) invalid(s, r + ".x_max", "must be > x_min", m.region_max.x);
-    if (!(m.region_min.y < m.region_max.y)) invalid(s, r + ".y_max", "must be > y_min", m.region_max.y);
+    if (!(m.region_min.x < m.region_max.x))
+      invalid(s, r + ".x_max", "must be > x_min", m.region_max.x);
+    if (!(m.region_min.y < m.region_max.y))
+      invalid(s, r + ".y_max", "must be > y_min", m.region_max.y);
     if (m.region_min.x < -hw) invalid(s, r + ".x_min", "leaves the arena", m.region_min.x);
     if (m.region_max.x > hw) invalid(s, r + ".x_max", "leaves the arena", m.region_max.x);
     if (m.region_min.y < -hh) invalid(s, r + ".y_min", "leaves the arena", m.region_min.y);
@@ -762,7 +763,8 @@ void validate_motion(const Scenario& s, const Obstacle& o, const std::string& ke
     case Motion::Type::kWaypoints: {
       if (!(m.speed > 0.0)) invalid(s, key + ".speed", "must be > 0", m.speed);
       check_speed(key + ".speed", m.speed);
-      if (!(m.pause >= 0.0 && m.pause <= 1e6)) invalid(s, key + ".pause", "must be in [0, 1e6] s", m.pause);
+      if (!(m.pause >= 0.0 && m.pause <= 1e6))
+        invalid(s, key + ".pause", "must be in [0, 1e6] s", m.pause);
       if (m.points.empty() || m.points.size() > kMaxWaypoints) {
         invalid(s, key + ".points", "needs 1 to " + std::to_string(kMaxWaypoints) + " points",
                 static_cast<double>(m.points.size()));
@@ -790,13 +792,15 @@ void validate_motion(const Scenario& s, const Obstacle& o, const std::string& ke
     }
     case Motion::Type::kRandomWalk:
       if (!(m.speed_min >= 0.0)) invalid(s, key + ".speed_min", "must be >= 0", m.speed_min);
-      if (!(m.speed_max >= m.speed_min)) invalid(s, key + ".speed_max", "must be >= speed_min", m.speed_max);
+      if (!(m.speed_max >= m.speed_min))
+        invalid(s, key + ".speed_max", "must be >= speed_min", m.speed_max);
       check_speed(key + ".speed_max", m.speed_max);
       if (!(m.turn_rate_max >= m.turn_rate_min)) {
         invalid(s, key + ".turn_rate_max", "must be >= turn_rate_min", m.turn_rate_max);
       }
       if (!(std::abs(m.turn_rate_min) <= 100.0 && std::abs(m.turn_rate_max) <= 100.0)) {
-        invalid(s, key + ".turn_rate_max", "turn rates must be within [-100, 100] rad/s", m.turn_rate_max);
+        invalid(s, key + ".turn_rate_max", "turn rates must be within [-100, 100] rad/s",
+                m.turn_rate_max);
       }
       if (!(m.change_interval > 0.0 && m.change_interval <= 1e6)) {
         invalid(s, key + ".change_interval", "must be in (0, 1e6] s", m.change_interval);
@@ -944,13 +948,14 @@ void validate_scenario(const Scenario& s) {
     if (!o.moving() || !o.active_at(0.0)) continue;
     const double reach = R + motion_speed_bound(o) * s.sim.dt;
     for (const auto& [name, p] : {std::pair<const char*, Vec2>{"start", start}, {"goal", s.goal}}) {
-      const bool swept = o.kind == Obstacle::Kind::kCircle ? disc_touches_circle(p, reach, o.circle)
-                                                           : disc_touches_polygon(p, reach, o.polygon);
+      const bool swept = o.kind == Obstacle::Kind::kCircle
+                             ? disc_touches_circle(p, reach, o.circle)
+                             : disc_touches_polygon(p, reach, o.polygon);
       if (swept) {
         throw InputError(s.source + ": key '" + std::string(name) + "': the robot at (" +
-                         number(p.x) + ", " + number(p.y) + ") lies in the region moving obstacles[" +
-                         std::to_string(i) + "] sweeps during the first step (t = 0 to " +
-                         number(s.sim.dt) + " s)");
+                         number(p.x) + ", " + number(p.y) +
+                         ") lies in the region moving obstacles[" + std::to_string(i) +
+                         "] sweeps during the first step (t = 0 to " + number(s.sim.dt) + " s)");
       }
     }
   }

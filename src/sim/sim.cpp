@@ -333,8 +333,9 @@ double scan_block_movers(const Scenario& scenario, double ox, double oy, double 
     if (cx * cx + cy * cy >= reach * reach) continue;
     movers::Frame frame{1.0, 0.0};
     if (m.box) {
-      frame = m.type == Motion::Type::kRotate ? movers::Frame{std::cos(pose.yaw), std::sin(pose.yaw)}
-                                              : movers::Frame{m.start_cos, m.start_sin};
+      frame = m.type == Motion::Type::kRotate
+                  ? movers::Frame{std::cos(pose.yaw), std::sin(pose.yaw)}
+                  : movers::Frame{m.start_cos, m.start_sin};
     }
     if (movers::contains(m, pose, frame, ox, oy)) {
       // Sensor inside a moving obstacle: every reading is 0, as inside a static one.
@@ -371,12 +372,14 @@ bool scan_at(const Scenario& scenario, Pose2 pose, double time, double* out, Rng
   if (with_movers && poses == nullptr && g.movers.size() > kMoverBlock) {
     // Many movers and no poses: ray by ray (rare; sense and tests).
     for (int i = 0; i < beams; ++i) {
-      const Vec2 d{cy * g.beam_cos[i] - sy * g.beam_sin[i], sy * g.beam_cos[i] + cy * g.beam_sin[i]};
+      const Vec2 d{cy * g.beam_cos[i] - sy * g.beam_sin[i],
+                   sy * g.beam_cos[i] + cy * g.beam_sin[i]};
       out[i] = cast_ray(scenario, {pose.x, pose.y}, d, time, scenario.lidar.range_max);
     }
   } else {
     if (with_movers && poses == nullptr) {
-      for (std::size_t k = 0; k < g.movers.size(); ++k) scripted[k] = mover_pose_at(scenario, k, time);
+      for (std::size_t k = 0; k < g.movers.size(); ++k)
+        scripted[k] = mover_pose_at(scenario, k, time);
       poses = scripted;
     }
     // Beams in blocks with their world directions on the stack: no allocation for any beam count.
@@ -411,7 +414,6 @@ bool scan(const Scenario& scenario, Pose2 pose, double time, double* out, Rng& r
           const Pose2* mover_poses) {
   return scan_at(scenario, pose, time, out, rng, mover_poses);
 }
-
 
 namespace {
 
@@ -451,10 +453,10 @@ void move_obstacles(const Scenario& scenario, SimState& state, double dt) {
     RandomWalkState& walk = state.walks[k];
     Pose2& pose = state.obstacle_poses[k];
     bool flip_x = false, flip_y = false;
-    pose.x = bounce_into(pose.x + walk.speed * dt * walk.heading_x, m.centre_min.x,
-                         m.centre_max.x, flip_x);
-    pose.y = bounce_into(pose.y + walk.speed * dt * walk.heading_y, m.centre_min.y,
-                         m.centre_max.y, flip_y);
+    pose.x = bounce_into(pose.x + walk.speed * dt * walk.heading_x, m.centre_min.x, m.centre_max.x,
+                         flip_x);
+    pose.y = bounce_into(pose.y + walk.speed * dt * walk.heading_y, m.centre_min.y, m.centre_max.y,
+                         flip_y);
     // Reflected at the border, then turned (the direction kept a unit vector).
     const double cx = flip_x ? -walk.heading_x : walk.heading_x;
     const double cy = flip_y ? -walk.heading_y : walk.heading_y;
@@ -476,8 +478,8 @@ void move_obstacles(const Scenario& scenario, SimState& state, double dt) {
 /// with (v, omega), touches a moving obstacle; +infinity if none. A mover that cannot come within
 /// reach during the step is skipped; the others are checked at n equal sub-steps with n such that
 /// the two approach each other by at most kMovingSubstepTravel between checks.
-double first_moving_contact(const Scenario& scenario, const SimState& state, Pose2 start,
-                            Action a, double dt, double horizon) {
+double first_moving_contact(const Scenario& scenario, const SimState& state, Pose2 start, Action a,
+                            double dt, double horizon) {
   const auto& list = scenario.geometry.movers;
   const double radius = scenario.robot.radius;
   const double robot_travel = std::abs(a.v) * dt;

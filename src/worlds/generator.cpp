@@ -221,8 +221,9 @@ void draw_cellular(Draft& d, const CellularConfig& c, Rng& rng) {
   // Random fill, then smoothing passes: an empty cell becomes a wall with >= 4 wall neighbours
   // (of 8), a wall survives with >= 2 (cells beyond the grid count as empty).
   const double fill = rng.uniform(c.fill_min, c.fill_max);
-  const int passes = c.smooth_min + static_cast<int>(rng.below(
-                                        static_cast<std::uint64_t>(c.smooth_max - c.smooth_min + 1)));
+  const int passes =
+      c.smooth_min +
+      static_cast<int>(rng.below(static_cast<std::uint64_t>(c.smooth_max - c.smooth_min + 1)));
   const int rows = c.rows, cols = c.columns;
   std::vector<char> grid(static_cast<std::size_t>(rows) * cols), next(grid.size());
   auto at = [&](const std::vector<char>& g, int r, int k) -> int {
@@ -247,7 +248,8 @@ void draw_cellular(Draft& d, const CellularConfig& c, Rng& rng) {
   const double x0 = -s.half_width() + c.margin;
   const double y0 = -s.half_height();
   auto center_of = [&](int r, int k) {
-    return Vec2{round_micro(x0 + (k + 0.5) * c.cell_size), round_micro(y0 + (r + 0.5) * c.cell_size)};
+    return Vec2{round_micro(x0 + (k + 0.5) * c.cell_size),
+                round_micro(y0 + (r + 0.5) * c.cell_size)};
   };
   if (c.shape == "circle") {
     // One circle per wall cell; cells whose 8 neighbours are all walls are left out (the ring of
@@ -315,7 +317,8 @@ void draw_traps(Draft& d, const TrapsConfig& t, Rng& rng) {
   const Vec2 start = d.start();
   const Vec2 goal = s.goal;
   const int count =
-      t.count_min + static_cast<int>(rng.below(static_cast<std::uint64_t>(t.count_max - t.count_min + 1)));
+      t.count_min +
+      static_cast<int>(rng.below(static_cast<std::uint64_t>(t.count_max - t.count_min + 1)));
   for (int i = 0; i < count; ++i) {
     // Centre on the start-goal line (30-70 %), shifted sideways by up to a quarter of the height.
     const double f = rng.uniform(0.3, 0.7);
@@ -355,9 +358,11 @@ void draw_rooms(Draft& d, const RoomsConfig& c, Rng& rng) {
   s.arena_height = c.height;
   int columns = 1, rows = 1;
   while (columns * rows < 2) {
-    columns = c.columns_min + static_cast<int>(rng.below(
-                                  static_cast<std::uint64_t>(c.columns_max - c.columns_min + 1)));
-    rows = c.rows_min + static_cast<int>(rng.below(static_cast<std::uint64_t>(c.rows_max - c.rows_min + 1)));
+    columns =
+        c.columns_min +
+        static_cast<int>(rng.below(static_cast<std::uint64_t>(c.columns_max - c.columns_min + 1)));
+    rows = c.rows_min +
+           static_cast<int>(rng.below(static_cast<std::uint64_t>(c.rows_max - c.rows_min + 1)));
   }
   // Room boundaries with interior walls jittered by up to 15 % of a room.
   std::vector<double> xs(columns + 1), ys(rows + 1);
@@ -498,8 +503,8 @@ void add_moving_obstacles(Scenario& s, const GeneratorConfig& config, Rng& rng) 
         // A circle moving inside a rectangular region of the arena.
         const double width = std::min(rng.uniform(c.region_min, c.region_max), 2.0 * hw);
         const double height = std::min(rng.uniform(c.region_min, c.region_max), 2.0 * hh);
-        const Vec2 lo = round_micro(
-            Vec2{rng.uniform(-hw, hw - width), rng.uniform(-hh, hh - height)});
+        const Vec2 lo =
+            round_micro(Vec2{rng.uniform(-hw, hw - width), rng.uniform(-hh, hh - height)});
         const Vec2 hi = round_micro(Vec2{lo.x + width, lo.y + height});
         const double radius = round_micro(rng.uniform(c.radius_min, c.radius_max));
         if (!(hi.x - lo.x > 2.0 * radius + 0.01 && hi.y - lo.y > 2.0 * radius + 0.01)) continue;
@@ -513,7 +518,8 @@ void add_moving_obstacles(Scenario& s, const GeneratorConfig& config, Rng& rng) 
         if (type == 0) {
           const double heading = rng.uniform(-kPi, kPi);
           o.motion.type = Motion::Type::kLinear;
-          o.motion.velocity = round_micro(Vec2{speed * std::cos(heading), speed * std::sin(heading)});
+          o.motion.velocity =
+              round_micro(Vec2{speed * std::cos(heading), speed * std::sin(heading)});
           o.motion.has_region = true;
           o.motion.region_min = lo;
           o.motion.region_max = hi;
@@ -584,7 +590,8 @@ bool may_be_solvable(const Scenario& s) {
   std::vector<signed char> state(static_cast<std::size_t>(nx) * ny, -1);  // -1 unknown
   auto free_cell = [&](int index) {
     if (state[index] < 0) {
-      const Vec2 p{-s.half_width() + (index % nx + 0.5) * h, -s.half_height() + (index / nx + 0.5) * h};
+      const Vec2 p{-s.half_width() + (index % nx + 0.5) * h,
+                   -s.half_height() + (index / nx + 0.5) * h};
       state[index] = disc_in_collision(s, p, radius, 0.0) ? 0 : 1;
     }
     return state[index] == 1;
@@ -639,8 +646,8 @@ WorldStats stats_with_path(const Scenario& s, const ShortestPath& path) {
     const int samples = std::max(1, static_cast<int>(std::ceil(length / 0.05)));
     for (int i = 0; i < samples; ++i) {
       const Vec2 p = a + (length * i / samples) * dir;
-      const double chord = cast_ray(s, p, normal, 0.0, 10.0) +
-                           cast_ray(s, p, Vec2{-normal.x, -normal.y}, 0.0, 10.0);
+      const double chord =
+          cast_ray(s, p, normal, 0.0, 10.0) + cast_ray(s, p, Vec2{-normal.x, -normal.y}, 0.0, 10.0);
       narrowest = std::min(narrowest, chord);
     }
   }
@@ -671,7 +678,8 @@ const std::vector<std::string>& world_families() {
 
 void validate_generator_config(const GeneratorConfig& g, const std::string& source) {
   const auto& families = world_families();
-  if (g.family != "mixed" && std::find(families.begin(), families.end(), g.family) == families.end()) {
+  if (g.family != "mixed" &&
+      std::find(families.begin(), families.end(), g.family) == families.end()) {
     throw InputError(source + ": key 'family' = '" + g.family +
                      "': unknown family (expected cellular, clutter, traps, rooms or mixed)");
   }
@@ -795,7 +803,8 @@ void set_generator_parameter(GeneratorConfig& config, const std::string& assignm
   std::size_t begin = 0;
   while (true) {
     const std::size_t dot = key.find('.', begin);
-    const std::string part = key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
+    const std::string part =
+        key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
     if (part.empty()) throw InputError("option --set: bad key '" + key + "'");
     if (dot == std::string::npos) {
       yaml += indent + part + ": " + value + "\n";
@@ -877,8 +886,7 @@ Scenario generate_world(const GeneratorConfig& config, std::uint64_t seed, World
 
 WorldStats world_stats(const Scenario& scenario) {
   const ShortestPathGraph graph(scenario, scenario.robot.radius, 0.0);
-  return stats_with_path(scenario,
-                         graph.find({scenario.start.x, scenario.start.y}, scenario.goal));
+  return stats_with_path(scenario, graph.find({scenario.start.x, scenario.start.y}, scenario.goal));
 }
 
 }  // namespace sacnav

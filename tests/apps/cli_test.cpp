@@ -127,8 +127,8 @@ TEST(Cli, DemoWithoutTrainingDrivesEveryScene) {
       sacnav::paper_scene_names(std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper");
   ASSERT_EQ(scenes.size(), 7u);  // the paper's seven scenes
   for (const std::string& name : scenes) {
-    EXPECT_TRUE(sacnav::test_util::exists(std::string(SACNAV_SOURCE_DIR) + "/models/" + name +
-                                          ".sacnav"))
+    EXPECT_TRUE(
+        sacnav::test_util::exists(std::string(SACNAV_SOURCE_DIR) + "/models/" + name + ".sacnav"))
         << "models/" << name << ".sacnav is missing";
   }
   const std::string out = ::testing::TempDir() + "/demo";

@@ -25,8 +25,8 @@ std::string paper(const std::string& name) {
 }
 
 std::string temp_folder(const std::string& name) {
-  const std::string folder = ::testing::TempDir() + "/eval_worlds_" + name + "_" +
-                             std::to_string(::getpid());
+  const std::string folder =
+      ::testing::TempDir() + "/eval_worlds_" + name + "_" + std::to_string(::getpid());
   std::system(("rm -rf " + folder + " && mkdir -p " + folder).c_str());
   return folder;
 }
@@ -108,9 +108,9 @@ TEST(CliEvalWorlds, UnreadableOrMissingScenarioExits2NamingIt) {
                                            paper("obstacle_free") + " " + folder + "/nope.yaml");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
-  const CommandResult pictures = run_sacnav("eval --planner dwa --scenario " +
-                                            paper("obstacle_free") + " " + paper("u_shape") +
-                                            " --pictures");
+  const CommandResult pictures =
+      run_sacnav("eval --planner dwa --scenario " + paper("obstacle_free") + " " +
+                 paper("u_shape") + " --pictures");
   EXPECT_EQ(pictures.code, 2);
   EXPECT_NE(pictures.err.find("--pictures"), std::string::npos) << pictures.err;
 }

@@ -139,8 +139,9 @@ std::string checkpoint_without_clock(const std::string& dir) {
 
 // A NaN during training (a NaN reward in the batch of update 350: updates start once the replay
 // holds a 256-row batch, so update 350 is at step 605, in episode 4 of 200 steps): exit 1 naming
-// the problem and the last checkpoint, which is the one of episode 3, untouched by the failed step; resumed without the fault, the run writes the rows,
-// checkpoint and policy bytes of a run that never failed.
+// the problem and the last checkpoint, which is the one of episode 3, untouched by the failed step;
+// resumed without the fault, the run writes the rows, checkpoint and policy bytes of a run that
+// never failed.
 TEST(LearnerCli, NanDuringTrainingExits1AndTheLastCheckpointResumes) {
   const std::string args = "train --algo sac " + kTiny + " --episodes 5 --checkpoint-every 1";
   const std::string ref = temp("nan_reference");

@@ -170,7 +170,8 @@ TEST(GeodesicField, FreeNodesAreTheCollisionFreeDiscCentres) {
   int mismatches = 0;
   for (int row = 0; row < field.rows(); ++row) {
     for (int column = 0; column < field.columns(); ++column) {
-      const bool free = !disc_in_collision(s, field.node_position(column, row), s.robot.radius, 0.0);
+      const bool free =
+          !disc_in_collision(s, field.node_position(column, row), s.robot.radius, 0.0);
       mismatches += free != field.node_free(column, row);
     }
   }

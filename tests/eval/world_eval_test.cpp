@@ -15,9 +15,11 @@ namespace {
 
 std::shared_ptr<const Scenario> world(const std::string& name, const std::string& obstacles) {
   return std::make_shared<const Scenario>(
-      parse_scenario("name: " + name + "\narena: {width: 4.0, height: 4.0}\n"
-                     "start: {x: -1.0, y: 0.0, yaw: 0.0}\ngoal: {x: 1.0, y: 0.0}\n"
-                     "obstacles: " + obstacles + "\n",
+      parse_scenario("name: " + name +
+                         "\narena: {width: 4.0, height: 4.0}\n"
+                         "start: {x: -1.0, y: 0.0, yaw: 0.0}\ngoal: {x: 1.0, y: 0.0}\n"
+                         "obstacles: " +
+                         obstacles + "\n",
                      "world_eval_test/" + name + ".yaml"));
 }
 
@@ -65,8 +67,7 @@ TEST(WorldFamily, IsTheNameUpToTheFirstDash) {
 
 TEST(EvaluateWorlds, RowsEqualOneWorldEvaluationsAndAggregatesPoolEpisodes) {
   const std::vector<std::shared_ptr<const Scenario>> worlds = {
-      world("clutter-001", "[{circle: {x: 0.0, y: 1.0, radius: 0.2}}]"),
-      world("clutter-002", "[]"),
+      world("clutter-001", "[{circle: {x: 0.0, y: 1.0, radius: 0.2}}]"), world("clutter-002", "[]"),
       world("open", "[{circle: {x: 0.0, y: -1.2, radius: 0.3}}]")};
   GoalSeeker policy;
   const EvalConfig config = small_config();
@@ -101,8 +102,7 @@ TEST(EvaluateWorlds, RowsEqualOneWorldEvaluationsAndAggregatesPoolEpisodes) {
 }
 
 TEST(EvaluateWorlds, PolicySensorReplacesEveryWorldsLidar) {
-  const std::vector<std::shared_ptr<const Scenario>> worlds = {world("a", "[]"),
-                                                               world("b", "[]")};
+  const std::vector<std::shared_ptr<const Scenario>> worlds = {world("a", "[]"), world("b", "[]")};
   FiveBeamSeeker policy;
   const WorldsResult r = evaluate_worlds(worlds, policy, EnvConfig{}, small_config());
   EXPECT_TRUE(r.policy_sensor);
@@ -115,8 +115,7 @@ TEST(EvaluateWorlds, PolicySensorReplacesEveryWorldsLidar) {
 }
 
 TEST(EvaluateWorlds, FactoryMakesAPolicyPerWorld) {
-  const std::vector<std::shared_ptr<const Scenario>> worlds = {world("a", "[]"),
-                                                               world("b", "[]")};
+  const std::vector<std::shared_ptr<const Scenario>> worlds = {world("a", "[]"), world("b", "[]")};
   std::vector<std::string> made_for;
   const PolicyFactory make = [&](const Scenario& w) {
     made_for.push_back(w.name);

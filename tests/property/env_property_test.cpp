@@ -53,8 +53,8 @@ Action random_action(Rng& rng, const RobotConfig& robot) {
 
 std::vector<Scene> scenes() {
   std::vector<Scene> out;
-  for (const char* name : {"obstacle_free", "discrete", "one_shape", "u_shape", "mixed_1", "mixed_2",
-                           "lab"}) {
+  for (const char* name :
+       {"obstacle_free", "discrete", "one_shape", "u_shape", "mixed_1", "mixed_2", "lab"}) {
     Scene s;
     s.scenario = std::make_shared<const Scenario>(
         load_scenario(std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/" + name + ".yaml"));

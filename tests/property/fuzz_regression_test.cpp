@@ -33,7 +33,8 @@ TEST(FuzzRegression, MalformedYamlDoesNotMakeEndlessDocuments) {
 #else
   constexpr double kLimit = 0.5;
 #endif
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), kLimit);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+            kLimit);
   // The same in a config file.
   EXPECT_NO_FATAL_FAILURE({
     try {

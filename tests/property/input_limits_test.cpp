@@ -138,8 +138,8 @@ TEST(InputLimits, FolderNamedAsAScenario) {
 
 // A policy header claiming layers of 65536 x 65536 floats (16 GiB) in a file of a few bytes.
 TEST(InputLimits, PolicyHeaderClaimingHugeLayersIsRefusedBeforeAllocating) {
-  const std::string bytes = read_text_file(std::string(SACNAV_SOURCE_DIR) +
-                                           "/models/obstacle_free.sacnav");
+  const std::string bytes =
+      read_text_file(std::string(SACNAV_SOURCE_DIR) + "/models/obstacle_free.sacnav");
   std::uint64_t length = 0;
   std::memcpy(&length, bytes.data() + 8, 8);
   nlohmann::json header = nlohmann::json::parse(bytes.substr(16, length));

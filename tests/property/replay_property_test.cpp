@@ -34,9 +34,11 @@ struct Transition {
   bool terminal;
   explicit Transition(std::uint64_t s) {
     for (int j = 0; j < kObs; ++j) obs[j] = static_cast<float>(s) + 0.25f * static_cast<float>(j);
-    for (int j = 0; j < kAct; ++j) action[j] = -static_cast<float>(s) - 0.5f * static_cast<float>(j);
+    for (int j = 0; j < kAct; ++j)
+      action[j] = -static_cast<float>(s) - 0.5f * static_cast<float>(j);
     reward = 0.5f * static_cast<float>(s);
-    for (int j = 0; j < kObs; ++j) next_obs[j] = static_cast<float>(s) + 100.0f + static_cast<float>(j);
+    for (int j = 0; j < kObs; ++j)
+      next_obs[j] = static_cast<float>(s) + 100.0f + static_cast<float>(j);
     terminal = s % 3 == 0;
   }
 };
@@ -156,7 +158,8 @@ void run_sequence(std::uint64_t seed, const std::string& normalization, const st
       int stale = 0;
       for (int i = 0; i < count; ++i) {
         delta[i] = static_cast<float>(rng.uniform(-5.0, 5.0));
-        const bool live = std::find(m.live.begin(), m.live.end(), sampled_stamps[i]) != m.live.end();
+        const bool live =
+            std::find(m.live.begin(), m.live.end(), sampled_stamps[i]) != m.live.end();
         if (!live) {
           ++stale;
           continue;
@@ -166,9 +169,9 @@ void run_sequence(std::uint64_t seed, const std::string& normalization, const st
         m.priority[sampled_stamps[i]] = p;
         m.max_priority = std::max(m.max_priority, p);
       }
-      ASSERT_EQ(per->update_priorities(sampled_slots.data(), sampled_stamps.data(), delta.data(),
-                                       count),
-                stale);
+      ASSERT_EQ(
+          per->update_priorities(sampled_slots.data(), sampled_stamps.data(), delta.data(), count),
+          stale);
     } else if (u < 0.85) {
       // The pool controller picks the capacity from (random) training signals.
       PoolSignals signals;
@@ -203,8 +206,8 @@ void run_sequence(std::uint64_t seed, const std::string& normalization, const st
       if (rng.uniform() < 0.3 && buffer_bytes.size() > 8) {
         // A truncated copy is refused with InputError and leaves nothing half-loaded behind.
         ReplayBuffer broken(kObs, kAct, kMaxCapacity);
-        const std::size_t cut = static_cast<std::size_t>(
-            rng.uniform() * static_cast<double>(buffer_bytes.size() - 1));
+        const std::size_t cut =
+            static_cast<std::size_t>(rng.uniform() * static_cast<double>(buffer_bytes.size() - 1));
         ASSERT_THROW(broken.load(buffer_bytes.data(), cut, "cut"), InputError);
       }
     }
@@ -213,7 +216,8 @@ void run_sequence(std::uint64_t seed, const std::string& normalization, const st
 }
 
 TEST(ReplayProperty, MatchesTheReferenceModelBatchMaxTdPool) {
-  for (std::uint64_t seed : {1u, 2u, 3u}) ASSERT_NO_FATAL_FAILURE(run_sequence(seed, "batch_max", "td"));
+  for (std::uint64_t seed : {1u, 2u, 3u})
+    ASSERT_NO_FATAL_FAILURE(run_sequence(seed, "batch_max", "td"));
 }
 
 TEST(ReplayProperty, MatchesTheReferenceModelGlobalMinExplorationPool) {

@@ -49,9 +49,8 @@ int resume_with_file_limit(const std::string& dir, int episodes, rlim_t max_byte
 
 TEST(WriteFaultCli, FullDiskAtCheckpointExits1AndThePreviousCheckpointResumes) {
   const std::string dir = temp("run");
-  const auto first =
-      test_util::run_sacnav("train " + kTiny + " --episodes 2 --checkpoint-every 1 --out " + dir,
-                            "write_fault_cli");
+  const auto first = test_util::run_sacnav(
+      "train " + kTiny + " --episodes 2 --checkpoint-every 1 --out " + dir, "write_fault_cli");
   ASSERT_EQ(first.code, 0) << first.err;
   const std::string checkpoint = dir + "/checkpoint/state.bin";
   const std::string before = slurp(checkpoint);

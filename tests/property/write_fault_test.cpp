@@ -23,8 +23,8 @@ namespace {
 using testing::WriteStep;
 
 std::string folder(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/write_fault_" + name + "_" +
-                          std::to_string(::getpid());
+  const std::string dir =
+      ::testing::TempDir() + "/write_fault_" + name + "_" + std::to_string(::getpid());
   ::mkdir(dir.c_str(), 0755);
   return dir;
 }

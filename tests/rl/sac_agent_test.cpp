@@ -169,7 +169,8 @@ TEST(SacAgent, PerSampleTermsMatchAnIndependentForward) {
     const double q1 = mlp_forward(critic, at, critic_sizes, input)[0];
     const double q2 = mlp_forward(critic, at, critic_sizes, input)[0];
     const double td_target = min_twin_q(target, critic_sizes, obs, kObs, stored) - y;
-    const double actor_term = alpha * log_prob_pi - min_twin_q(critic, critic_sizes, obs, kObs, a_pi);
+    const double actor_term =
+        alpha * log_prob_pi - min_twin_q(critic, critic_sizes, obs, kObs, a_pi);
     const double tolerance = 1e-4 * (1.0 + std::abs(y));
     EXPECT_NEAR(t.target[i], y, tolerance) << i;
     EXPECT_NEAR(t.td_q1[i], q1 - y, tolerance) << i;
@@ -189,7 +190,8 @@ TEST(SacAgent, PerSampleTermsMatchAnIndependentForward) {
   // TD(Q') is a term of its own: the critics moved, their targets lag.
   double differs = 0.0;
   for (int i = 0; i < kB; ++i) {
-    differs = std::max(differs, double(std::abs(t.td_target[i] - std::min(t.td_q1[i], t.td_q2[i]))));
+    differs =
+        std::max(differs, double(std::abs(t.td_target[i] - std::min(t.td_q1[i], t.td_q2[i]))));
   }
   EXPECT_GT(differs, 1e-4);
 }

@@ -151,8 +151,8 @@ std::int64_t bisect_leaf(const std::vector<double>& prefix, double mass) {
 // Integer priorities (many zeros) keep every sum exact, in the tree and in the scan, so find()
 // must agree with the brute force exactly, on 1e5 random masses and on every range boundary.
 TEST(SumTree, FindAgreesWithABruteForcePrefixScan) {
-  for (const std::int64_t n : {std::int64_t(1), std::int64_t(9), std::int64_t(4097),
-                               std::int64_t(100003)}) {
+  for (const std::int64_t n :
+       {std::int64_t(1), std::int64_t(9), std::int64_t(4097), std::int64_t(100003)}) {
     SumTree tree(n);
     Rng rng(std::uint64_t(77 + n));
     std::vector<double> prefix(std::size_t(n) + 1, 0.0);

@@ -78,9 +78,12 @@ TEST(AlgorithmRegistry, ReplayRoutesToTheCompositeOrTheCriticPriority) {
     std::string mode;  // td_priority.mode ("" = the preset)
     bool composite;
   };
-  const Case cases[] = {{"sac", "", false},        {"per-sac", "", false},
-                        {"ep-per-sac", "", true},  {"ep-per-sac", "critic", false},
-                        {"per-td3", "", false},    {"ep-per-td3", "", true},
+  const Case cases[] = {{"sac", "", false},
+                        {"per-sac", "", false},
+                        {"ep-per-sac", "", true},
+                        {"ep-per-sac", "critic", false},
+                        {"per-td3", "", false},
+                        {"ep-per-td3", "", true},
                         {"per-sac", "composite", true}};
   for (const Case& k : cases) {
     TrainConfig c = small(k.algo);
@@ -88,10 +91,12 @@ TEST(AlgorithmRegistry, ReplayRoutesToTheCompositeOrTheCriticPriority) {
     auto replay = make_replay(c, 3, 1, "x");
     Rng rng(8);
     float obs[3] = {0.1f, 0.2f, 0.3f}, action[1] = {0.0f};
-    for (int i = 0; i < 40; ++i) replay->add(obs, action, float(rng.uniform(-2.0, 2.0)), obs, false);
+    for (int i = 0; i < 40; ++i)
+      replay->add(obs, action, float(rng.uniform(-2.0, 2.0)), obs, false);
     Batch batch(8, 3, 1);
     replay->sample(batch, rng, 0.0);
-    // Known terms per row: Q1 - y = r, Q2 - y = -2r, y = 1, min Q'(s, a) - y = 0.5 + r, actor term -3.
+    // Known terms per row: Q1 - y = r, Q2 - y = -2r, y = 1, min Q'(s, a) - y = 0.5 + r, actor term
+    // -3.
     std::vector<float> q1(8), q2(8), y(8, 1.0f), q_target(8), actor(8, -3.0f);
     double critic_sum = 0.0, composite_sum = 0.0;
     for (int i = 0; i < 8; ++i) {

@@ -268,8 +268,8 @@ TEST(Trainer, ValidationWorldsMustUseValidationSeeds) {
   c.eval_worlds.generator.family = "clutter";
   c.eval_worlds.seed_begin = 500000;
   EXPECT_NO_THROW(validate_train_config(c, "x"));
-  for (std::int64_t bad : {std::int64_t{0}, std::int64_t{499999}, std::int64_t{899990},
-                           std::int64_t{900000}}) {
+  for (std::int64_t bad :
+       {std::int64_t{0}, std::int64_t{499999}, std::int64_t{899990}, std::int64_t{900000}}) {
     c.eval_worlds.seed_begin = bad;
     try {
       validate_train_config(c, "x");

@@ -70,7 +70,7 @@ obstacles:
     motion: {type: random_walk, speed_min: 0.1, speed_max: 0.4, turn_rate_min: -1.0, turn_rate_max: 1.0}
   - box: {x: -1.0, y: 1.0, width: 0.3, height: 0.3}
 )",
-                                                                   "movers"));
+                                                                  "movers"));
   EnvConfig config;
   config.start_goal = StartGoalMode::kSampled;
   NavEnv env(scenario, config);

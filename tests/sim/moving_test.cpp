@@ -146,13 +146,18 @@ TEST_P(MovingValidation, NamesFileAndKey) {
 INSTANTIATE_TEST_SUITE_P(
     Errors, MovingValidation,
     ::testing::Values(
-        BadMotion{"velocity: [0.5, 0.25]", "velocity: [0.5, 0.25], speed: 1", "obstacles[0].motion.speed"},
-        BadMotion{"velocity: [0.5, 0.25]", "velocity: [.inf, 0.25]", "obstacles[0].motion.velocity[0]"},
-        BadMotion{"velocity: [0.5, 0.25]", "velocity: [.nan, 0.25]", "obstacles[0].motion.velocity[0]"},
+        BadMotion{"velocity: [0.5, 0.25]", "velocity: [0.5, 0.25], speed: 1",
+                  "obstacles[0].motion.speed"},
+        BadMotion{"velocity: [0.5, 0.25]", "velocity: [.inf, 0.25]",
+                  "obstacles[0].motion.velocity[0]"},
+        BadMotion{"velocity: [0.5, 0.25]", "velocity: [.nan, 0.25]",
+                  "obstacles[0].motion.velocity[0]"},
         BadMotion{"velocity: [0.5, 0.25]", "velocity: [50.0, 0.0]", "obstacles[0].motion.velocity"},
         BadMotion{"type: linear", "type: teleport", "obstacles[0].motion.type"},
-        BadMotion{"x_max: 1.0, y_max: 1.0}", "x_max: 3.5, y_max: 1.0}", "obstacles[0].motion.region.x_max"},
-        BadMotion{"x_min: -1.0, y_min: -1.0", "x_min: 0.5, y_min: -1.0", "obstacles[0].motion.region"},
+        BadMotion{"x_max: 1.0, y_max: 1.0}", "x_max: 3.5, y_max: 1.0}",
+                  "obstacles[0].motion.region.x_max"},
+        BadMotion{"x_min: -1.0, y_min: -1.0", "x_min: 0.5, y_min: -1.0",
+                  "obstacles[0].motion.region"},
         BadMotion{"[-1.0, 2.0]]", "[-1.0, 2.95]]", "obstacles[1].motion.points[1]"},
         BadMotion{"speed: 0.5, pause", "speed: 0.0, pause", "obstacles[1].motion.speed"},
         BadMotion{"speed: 0.5, pause: 1.0", "pause: 1.0", "obstacles[1].motion.speed"},
@@ -164,7 +169,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadMotion{"speed_min: 0.2, speed_max: 0.5", "speed_min: 0.6, speed_max: 0.5",
                   "obstacles[4].motion.speed_max"},
         BadMotion{"turn_rate_min: -1.0", "turn_rate_min: 2.0", "obstacles[4].motion.turn_rate_max"},
-        BadMotion{"change_interval: 0.5", "change_interval: 0", "obstacles[4].motion.change_interval"},
+        BadMotion{"change_interval: 0.5", "change_interval: 0",
+                  "obstacles[4].motion.change_interval"},
         BadMotion{"- circle: {x: 2.0, y: 2.0, radius: 0.2}",
                   "- polygon: {points: [[1.5, 1.5], [1.8, 1.5], [1.8, 1.8]]}\n    motion: {type: "
                   "rotate, yaw_rate: 1.0}",
@@ -231,7 +237,12 @@ TEST(MovingSim, ResetPutsObstaclesBackAndStaticScenesDrawNothing) {
   EXPECT_EQ(st.time, 0.0);
 
   // Without random walks the episode's generator is not touched by reset.
-  const Scenario scripted = parse_scenario(replace(kMoving, "type: random_walk, speed_min: 0.2, speed_max: 0.5, turn_rate_min: -1.0, turn_rate_max: 1.0, change_interval: 0.5,", "type: linear, velocity: [0.1, 0.0],"), "scripted.yaml");
+  const Scenario scripted =
+      parse_scenario(replace(kMoving,
+                             "type: random_walk, speed_min: 0.2, speed_max: 0.5, turn_rate_min: "
+                             "-1.0, turn_rate_max: 1.0, change_interval: 0.5,",
+                             "type: linear, velocity: [0.1, 0.0],"),
+                     "scripted.yaml");
   EXPECT_FALSE(scripted.geometry.has_random_walk);
   Rng a(11), b(11);
   SimState sa;
@@ -318,7 +329,9 @@ obstacles:
 }
 
 TEST(MovingSim, StaticContactIsNotMoving) {
-  const Scenario s = parse_scenario(replace(kHeadOn, "obstacles:\n", "obstacles:\n  - circle: {x: 0.5, y: 0.0, radius: 0.1}\n"), "static.yaml");
+  const Scenario s = parse_scenario(
+      replace(kHeadOn, "obstacles:\n", "obstacles:\n  - circle: {x: 0.5, y: 0.0, radius: 0.1}\n"),
+      "static.yaml");
   SimState st;
   Rng rng(1);
   reset_state(s, st, s.start, rng);

@@ -16,34 +16,34 @@ namespace {
 /// Generated once per test program (the exact solvability check is the slow part).
 const std::vector<Scenario>& dense_worlds() {
   static const std::vector<Scenario> worlds = [] {
-  std::vector<Scenario> list;
-  GeneratorConfig c;
-  c.family = "cellular";
-  c.cellular.columns = 40;
-  list.push_back(generate_world(c, 1));
-  c.cellular.shape = "box";
-  list.push_back(generate_world(c, 2));
-  c.family = "clutter";
-  c.clutter.width = 5.0;
-  c.clutter.height = 4.0;
-  c.clutter.density = 0.15;
-  c.clutter.size_min = 0.08;
-  c.clutter.size_max = 0.2;
-  list.push_back(generate_world(c, 3));
-  c.family = "traps";
-  list.push_back(generate_world(c, 4));
-  c.family = "rooms";
-  list.push_back(generate_world(c, 5));
-  // A clutter world where a third of the obstacles come and go.
-  c.family = "clutter";
-  Scenario temporary = generate_world(c, 6);
-  for (std::size_t i = 0; i < temporary.obstacles.size(); i += 3) {
-    temporary.obstacles[i].appear_at = 2.0 + 0.1 * static_cast<double>(i % 7);
-    if (i % 2 == 0) temporary.obstacles[i].vanish_at = 6.0 + 0.1 * static_cast<double>(i % 5);
-  }
-  temporary.compile();
-  list.push_back(temporary);
-  return list;
+    std::vector<Scenario> list;
+    GeneratorConfig c;
+    c.family = "cellular";
+    c.cellular.columns = 40;
+    list.push_back(generate_world(c, 1));
+    c.cellular.shape = "box";
+    list.push_back(generate_world(c, 2));
+    c.family = "clutter";
+    c.clutter.width = 5.0;
+    c.clutter.height = 4.0;
+    c.clutter.density = 0.15;
+    c.clutter.size_min = 0.08;
+    c.clutter.size_max = 0.2;
+    list.push_back(generate_world(c, 3));
+    c.family = "traps";
+    list.push_back(generate_world(c, 4));
+    c.family = "rooms";
+    list.push_back(generate_world(c, 5));
+    // A clutter world where a third of the obstacles come and go.
+    c.family = "clutter";
+    Scenario temporary = generate_world(c, 6);
+    for (std::size_t i = 0; i < temporary.obstacles.size(); i += 3) {
+      temporary.obstacles[i].appear_at = 2.0 + 0.1 * static_cast<double>(i % 7);
+      if (i % 2 == 0) temporary.obstacles[i].vanish_at = 6.0 + 0.1 * static_cast<double>(i % 5);
+    }
+    temporary.compile();
+    list.push_back(temporary);
+    return list;
   }();
   return worlds;
 }
@@ -153,7 +153,8 @@ TEST(BroadPhase, SteppingMatchesBruteForce) {
       step(brute, b, act, rng_b);
       ASSERT_EQ(a.collided, b.collided);
       ASSERT_TRUE(same_bits(a.pose.x, b.pose.x) && same_bits(a.pose.y, b.pose.y));
-      for (std::size_t i = 0; i < a.ranges.size(); ++i) ASSERT_TRUE(same_bits(a.ranges[i], b.ranges[i]));
+      for (std::size_t i = 0; i < a.ranges.size(); ++i)
+        ASSERT_TRUE(same_bits(a.ranges[i], b.ranges[i]));
       if (a.collided) {
         reset_state(s, a, s.start, rng_a);
         reset_state(brute, b, brute.start, rng_b);

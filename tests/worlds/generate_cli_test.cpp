@@ -56,9 +56,14 @@ TEST(GenerateCli, WritesWorldsAndCsv) {
 
 TEST(GenerateCli, SameCommandSameFilesAndConfigFileAgrees) {
   const std::string a = out_dir("b1"), b = out_dir("b2");
-  ASSERT_EQ(run_sacnav("scenario generate --family mixed --count 2 --seed 5 --out " + a + kSmall).code, 0);
+  ASSERT_EQ(
+      run_sacnav("scenario generate --family mixed --count 2 --seed 5 --out " + a + kSmall).code,
+      0);
   // The written generator.yaml reproduces the run through --config.
-  ASSERT_EQ(run_sacnav("scenario generate --config " + a + "/generator.yaml --count 2 --seed 5 --out " + b).code, 0);
+  ASSERT_EQ(run_sacnav("scenario generate --config " + a +
+                       "/generator.yaml --count 2 --seed 5 --out " + b)
+                .code,
+            0);
   for (const char* name : {"mixed-000005", "mixed-000006"}) {
     const std::string text = slurp(a + "/" + name + ".yaml");
     EXPECT_FALSE(text.empty());
@@ -68,7 +73,8 @@ TEST(GenerateCli, SameCommandSameFilesAndConfigFileAgrees) {
 }
 
 TEST(GenerateCli, UnknownFamilyExits2NamingIt) {
-  const CommandResult r = run_sacnav("scenario generate --family forest --count 1 --seed 1 --out " + out_dir("c"));
+  const CommandResult r =
+      run_sacnav("scenario generate --family forest --count 1 --seed 1 --out " + out_dir("c"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("forest"), std::string::npos) << r.err;
 }
@@ -89,7 +95,8 @@ TEST(GenerateCli, ImpossibleWorldExits2) {
   const CommandResult r = run_sacnav(
       "scenario generate --family clutter --count 1 --seed 1 --out " + out_dir("f") +
       " --set clutter.density=0.6 --set clutter.size_min=0.1 --set clutter.size_max=0.2 --set "
-      "max_tries=3" + kSmall);
+      "max_tries=3" +
+      kSmall);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no solvable world in 3 tries"), std::string::npos) << r.err;
 }

@@ -20,12 +20,12 @@ struct EvalConfig {
   int sampled_episodes{20};  ///< episodes from sampled start/goal pairs (EnvConfig sampling)
   std::int64_t seed{1};      ///< seeds the episodes (sensor noise, sampled pairs) and bootstrap
   double confidence{0.95};   ///< two-sided confidence level of the intervals
-  int bootstrap_resamples{2000};   ///< count of bootstrap resamples per interval
-  int clearance_substeps{4};       ///< clearance samples per step
-  bool record_trajectories{true};  ///< keep poses/actions/times in the result (and eval.json)
+  int bootstrap_resamples{2000};    ///< count of bootstrap resamples per interval
+  int clearance_substeps{4};        ///< clearance samples per step
+  bool record_trajectories{true};   ///< keep poses/actions/times in the result (and eval.json)
   std::string global_plan{"none"};  ///< none, or shortest: follow the exact shortest path
   double plan_lookahead{1.0};       ///< metres along the plan to the sub-goal (global_plan)
-  double plan_clearance{0.1};  ///< metres the plan keeps beyond the robot radius (if it can)
+  double plan_clearance{0.1};       ///< metres the plan keeps beyond the robot radius (if it can)
 
   void visit(FieldVisitor& v) {
     v.field("fixed_episodes", fixed_episodes, "count");
@@ -57,10 +57,10 @@ struct EpisodeRecord {
 /// Aggregate of one set of episodes (definitions in docs/METRICS.md).
 struct EvalSummary {
   int episodes{0};
-  ProportionSummary success;    ///< outcome = goal
-  ProportionSummary collision;  ///< outcome = collision
+  ProportionSummary success;           ///< outcome = goal
+  ProportionSummary collision;         ///< outcome = collision
   ProportionSummary collision_moving;  ///< collision involving a moving obstacle (a subset)
-  ProportionSummary timeout;    ///< outcome = timeout
+  ProportionSummary timeout;           ///< outcome = timeout
   // Over successful episodes only:
   SampleSummary path_steps;             ///< steps
   SampleSummary path_length;            ///< metres

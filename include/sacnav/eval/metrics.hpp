@@ -39,9 +39,9 @@ struct MetricsReference {
 struct EpisodeMetrics {
   Outcome outcome{Outcome::kRunning};
   bool collision_moving{false};  ///< a collision involving a moving obstacle (SimState)
-  int steps{0};             ///< control steps until the end (path steps when outcome = goal)
-  double path_length{0.0};  ///< metres travelled by the centre (arc-exact per step)
-  double duration{0.0};     ///< seconds from reset to the end (time to goal on success)
+  int steps{0};                  ///< control steps until the end (path steps when outcome = goal)
+  double path_length{0.0};       ///< metres travelled by the centre (arc-exact per step)
+  double duration{0.0};          ///< seconds from reset to the end (time to goal on success)
   double mean_abs_delta_omega{0.0};  ///< rad/s: mean |omega_k - omega_(k-1)| over steps 1..N-1
   double mean_abs_delta_v{0.0};      ///< m/s: mean |v_k - v_(k-1)| over steps 1..N-1
   double mean_abs_linear_jerk{0.0};  ///< m/s^3: mean |v_k - 2 v_(k-1) + v_(k-2)| / dt^2

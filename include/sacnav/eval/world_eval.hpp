@@ -27,9 +27,9 @@ struct WorldGroupSummary {
 struct WorldsResult {
   std::string policy;  ///< Policy::name() of the first world's policy
   EvalConfig config;
-  bool policy_sensor{false};  ///< true: every world ran with the policy's own lidar
-  LidarConfig sensor;         ///< that lidar (meaningful when policy_sensor)
-  std::vector<EvalResult> worlds;          ///< in the order given
+  bool policy_sensor{false};                ///< true: every world ran with the policy's own lidar
+  LidarConfig sensor;                       ///< that lidar (meaningful when policy_sensor)
+  std::vector<EvalResult> worlds;           ///< in the order given
   std::vector<std::string> world_families;  ///< world_family() of each world
   std::vector<WorldGroupSummary> families;  ///< sorted by family name
   WorldGroupSummary aggregate;              ///< over every world ("all")
@@ -44,8 +44,8 @@ using WorldProgress = std::function<void(int done, int total, const EvalResult& 
 /// world's row equals its one-world evaluation). If policy.required_lidar() names a sensor, each
 /// world is run on a copy of the scenario with that lidar. Throws InputError for an empty list.
 WorldsResult evaluate_worlds(const std::vector<std::shared_ptr<const Scenario>>& worlds,
-                             Policy& policy, const EnvConfig& env_config,
-                             const EvalConfig& config, const WorldProgress& progress = {});
+                             Policy& policy, const EnvConfig& env_config, const EvalConfig& config,
+                             const WorldProgress& progress = {});
 /// The same with a policy made per world by `make_policy` (and made again for the copy with the
 /// policy's sensor, if it requires one).
 WorldsResult evaluate_worlds(const std::vector<std::shared_ptr<const Scenario>>& worlds,

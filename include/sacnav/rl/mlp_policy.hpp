@@ -47,10 +47,10 @@ struct PolicyFile {
   double distance_scale{1.0};  ///< metres, goal distance is divided by it (clipped to 1)
   /// The observation preset it was trained with (sectors, memory, extra inputs).
   ObservationConfig observation;
-  bool sensor_known{false};     ///< angle_min/max recorded (version 2)
-  double angle_min_deg{-90.0};  ///< degrees, first ray (version 2)
-  double angle_max_deg{90.0};   ///< degrees, last ray (version 2)
-  int version{2};               ///< format version it was read from
+  bool sensor_known{false};                    ///< angle_min/max recorded (version 2)
+  double angle_min_deg{-90.0};                 ///< degrees, first ray (version 2)
+  double angle_max_deg{90.0};                  ///< degrees, last ray (version 2)
+  int version{2};                              ///< format version it was read from
   std::vector<double> action_low{-2.0, 0.0};   ///< per action (omega rad/s, v m/s)
   std::vector<double> action_high{2.0, 0.34};  ///< per action
   std::string metadata_json{"{}"};             ///< free-form JSON object (algorithm, run, ...)

@@ -69,13 +69,13 @@ struct Motion {
   bool has_region{false};
   Vec2 region_min;
   Vec2 region_max;
-  Vec2 velocity;             ///< linear, m/s
-  std::vector<Vec2> points;  ///< waypoints, metres, visited after the obstacle's own position
-  double speed{0.0};         ///< waypoints, m/s along the path
-  bool ping_pong{false};     ///< waypoints: back along the points (true) or straight to the start
-  double pause{0.0};         ///< waypoints, seconds of rest at every point (the start included)
-  double speed_min{0.0};     ///< random walk, m/s
-  double speed_max{0.0};     ///< random walk, m/s
+  Vec2 velocity;              ///< linear, m/s
+  std::vector<Vec2> points;   ///< waypoints, metres, visited after the obstacle's own position
+  double speed{0.0};          ///< waypoints, m/s along the path
+  bool ping_pong{false};      ///< waypoints: back along the points (true) or straight to the start
+  double pause{0.0};          ///< waypoints, seconds of rest at every point (the start included)
+  double speed_min{0.0};      ///< random walk, m/s
+  double speed_max{0.0};      ///< random walk, m/s
   double turn_rate_min{0.0};  ///< random walk, rad/s
   double turn_rate_max{0.0};  ///< random walk, rad/s
   double change_interval{1.0};  ///< random walk, seconds between draws of speed and turn rate
@@ -97,7 +97,7 @@ struct Obstacle {
   double appear_at{0.0};   ///< seconds of simulated time; present from this time on
   double vanish_at{std::numeric_limits<double>::infinity()};  ///< seconds; gone from this time on
 
-  Motion motion;           ///< Type::kNone: static
+  Motion motion;  ///< Type::kNone: static
 
   bool active_at(double time) const { return appear_at <= time && time < vanish_at; }
   bool moving() const { return motion.type != Motion::Type::kNone; }
@@ -110,18 +110,18 @@ struct Obstacle {
 struct MoverGeometry {
   int obstacle{-1};  ///< index into Scenario::obstacles
   Motion::Type type{Motion::Type::kLinear};
-  bool box{false};             ///< box, else circle
-  double radius{0.0};          ///< circle, metres
-  double half_x{0.0};          ///< box, metres, half size along its local x
-  double half_y{0.0};          ///< box, metres
-  double bound{0.0};           ///< metres: the shape lies within this distance of its centre
-  double speed_bound{0.0};     ///< m/s: no point of the shape moves faster
-  Pose2 start;                 ///< centre and yaw at t = 0
+  bool box{false};          ///< box, else circle
+  double radius{0.0};       ///< circle, metres
+  double half_x{0.0};       ///< box, metres, half size along its local x
+  double half_y{0.0};       ///< box, metres
+  double bound{0.0};        ///< metres: the shape lies within this distance of its centre
+  double speed_bound{0.0};  ///< m/s: no point of the shape moves faster
+  Pose2 start;              ///< centre and yaw at t = 0
   double start_cos{1.0}, start_sin{0.0};  ///< of start.yaw (boxes that do not rotate keep it)
-  Vec2 centre_min, centre_max;  ///< linear, random walk: where the centre may go (metres)
-  int path_first{0};           ///< waypoints: the closed path's points in SceneGeometry::path_*
+  Vec2 centre_min, centre_max;            ///< linear, random walk: where the centre may go (metres)
+  int path_first{0};  ///< waypoints: the closed path's points in SceneGeometry::path_*
   int path_count{0};
-  double period{0.0};          ///< waypoints, seconds for one round (pauses included)
+  double period{0.0};               ///< waypoints, seconds for one round (pauses included)
   double appear{0.0}, vanish{0.0};  ///< seconds, as Obstacle::appear_at / vanish_at
 };
 
@@ -147,9 +147,9 @@ struct SceneGeometry {
   /// shape is listed in each cell its bounding box (padded by kPadding) overlaps, so a query only
   /// visits nearby shapes and gets bit-for-bit the results of the brute-force search.
   struct Grid {
-    static constexpr double kPadding = 1e-6;  ///< metres
-    int cells_x{0}, cells_y{0};               ///< 0: no grid
-    double origin_x{0}, origin_y{0};          ///< metres, corner of cell (0, 0)
+    static constexpr double kPadding = 1e-6;    ///< metres
+    int cells_x{0}, cells_y{0};                 ///< 0: no grid
+    double origin_x{0}, origin_y{0};            ///< metres, corner of cell (0, 0)
     double cell_size{1}, inverse_cell_size{1};  ///< metres, 1/metres
     // Per cell c (= j * cells_x + i) the items [start[c], start[c + 1]) of each list.
     std::vector<int> circle_start, circle_items;
@@ -224,8 +224,7 @@ bool disc_hits_moving(const Scenario& scenario, Vec2 p, double radius, double ti
                       const Pose2* mover_poses);
 /// Smallest distance from p to any active obstacle surface or wall (negative inside is clipped
 /// to 0), metres.
-double clearance(const Scenario& scenario, Vec2 p, double time,
-                 const Pose2* mover_poses = nullptr);
+double clearance(const Scenario& scenario, Vec2 p, double time, const Pose2* mover_poses = nullptr);
 
 /// Pose (centre, yaw) of moving obstacle `mover` (geometry.movers index) at `time` seconds for
 /// linear, waypoint and rotating motions; a random walk's t = 0 pose (its later poses depend on

@@ -26,13 +26,13 @@ struct RandomWalkState {
 };
 
 struct SimState {
-  Pose2 pose;                  ///< metres, radians
-  double v{0.0};               ///< m/s, applied in the last step
-  double omega{0.0};           ///< rad/s, applied in the last step
-  double time{0.0};            ///< seconds since reset
-  std::int64_t steps{0};       ///< steps since reset
-  bool collided{false};        ///< disc touched an obstacle or wall at the end of the last step
-  std::vector<double> ranges;  ///< metres, one per beam, -90 deg first (paper defaults)
+  Pose2 pose;                   ///< metres, radians
+  double v{0.0};                ///< m/s, applied in the last step
+  double omega{0.0};            ///< rad/s, applied in the last step
+  double time{0.0};             ///< seconds since reset
+  std::int64_t steps{0};        ///< steps since reset
+  bool collided{false};         ///< disc touched an obstacle or wall at the end of the last step
+  std::vector<double> ranges;   ///< metres, one per beam, -90 deg first (paper defaults)
   bool collided_moving{false};  ///< the contact of the last step was with a moving obstacle
   bool nearest_moving{false};   ///< the last scan's smallest reading is on a moving obstacle
   std::vector<Pose2> obstacle_poses;   ///< moving obstacles at `time` (geometry.movers order)

@@ -42,14 +42,14 @@ struct CellularConfig {
 /// Random circles, rotated boxes, convex and non-convex simple polygons, placed uniformly until
 /// the summed obstacle area reaches density * arena area (overlaps allowed).
 struct ClutterConfig {
-  double width{8.0};        ///< metres, arena
-  double height{5.0};       ///< metres, arena
-  double density{0.10};     ///< summed obstacle area / arena area, in (0, 0.6]
-  double size_min{0.10};    ///< metres, smallest obstacle size (circle radius, box half side)
-  double size_max{0.35};    ///< metres, largest obstacle size
-  double circle_weight{0.4};   ///< relative frequency of circles
-  double box_weight{0.3};      ///< relative frequency of rotated boxes
-  double convex_weight{0.15};  ///< relative frequency of convex polygons (3-6 vertices)
+  double width{8.0};            ///< metres, arena
+  double height{5.0};           ///< metres, arena
+  double density{0.10};         ///< summed obstacle area / arena area, in (0, 0.6]
+  double size_min{0.10};        ///< metres, smallest obstacle size (circle radius, box half side)
+  double size_max{0.35};        ///< metres, largest obstacle size
+  double circle_weight{0.4};    ///< relative frequency of circles
+  double box_weight{0.3};       ///< relative frequency of rotated boxes
+  double convex_weight{0.15};   ///< relative frequency of convex polygons (3-6 vertices)
   double concave_weight{0.15};  ///< relative frequency of non-convex polygons (star-shaped)
 
   void visit(FieldVisitor& v) {
@@ -67,15 +67,15 @@ struct ClutterConfig {
 
 /// U, L and dead-end shapes made of thin boxes between start and goal, plus light clutter.
 struct TrapsConfig {
-  double width{8.0};            ///< metres, arena
-  double height{5.0};           ///< metres, arena
-  int count_min{1};             ///< traps per world, drawn in [count_min, count_max]
+  double width{8.0};   ///< metres, arena
+  double height{5.0};  ///< metres, arena
+  int count_min{1};    ///< traps per world, drawn in [count_min, count_max]
   int count_max{3};
-  double size_min{0.8};         ///< metres, trap arm length
-  double size_max{1.8};         ///< metres
-  double wall_thickness{0.10};  ///< metres
-  double opening_min{0.5};      ///< metres, inner width of a U or dead end
-  double opening_max{1.2};      ///< metres
+  double size_min{0.8};          ///< metres, trap arm length
+  double size_max{1.8};          ///< metres
+  double wall_thickness{0.10};   ///< metres
+  double opening_min{0.5};       ///< metres, inner width of a U or dead end
+  double opening_max{1.2};       ///< metres
   double clutter_density{0.03};  ///< extra random clutter, area fraction (0 = none)
 
   void visit(FieldVisitor& v) {
@@ -96,17 +96,17 @@ struct TrapsConfig {
 /// doors keeps every room reachable, extra doors are added with extra_door_probability); start
 /// and goal lie in different rooms; light furniture clutter.
 struct RoomsConfig {
-  double width{8.0};             ///< metres, arena
-  double height{6.0};            ///< metres, arena
-  int columns_min{2};            ///< rooms across x, drawn in [columns_min, columns_max]
+  double width{8.0};   ///< metres, arena
+  double height{6.0};  ///< metres, arena
+  int columns_min{2};  ///< rooms across x, drawn in [columns_min, columns_max]
   int columns_max{3};
-  int rows_min{1};               ///< rooms across y, drawn in [rows_min, rows_max]
+  int rows_min{1};  ///< rooms across y, drawn in [rows_min, rows_max]
   int rows_max{2};
-  double wall_thickness{0.10};   ///< metres
-  double door_min{0.55};         ///< metres, door width
-  double door_max{0.90};         ///< metres
+  double wall_thickness{0.10};         ///< metres
+  double door_min{0.55};               ///< metres, door width
+  double door_max{0.90};               ///< metres
   double extra_door_probability{0.3};  ///< probability of a door in a wall off the spanning tree
-  double clutter_density{0.03};  ///< furniture, area fraction (0 = none)
+  double clutter_density{0.03};        ///< furniture, area fraction (0 = none)
 
   void visit(FieldVisitor& v) {
     v.field("width", width, "m");
@@ -129,21 +129,21 @@ struct RoomsConfig {
 /// around start and goal, so they are free at t = 0 and never swept. Drawn from a stream of their
 /// own: the static part of the world is the one the same seed gives without movers.
 struct MovingConfig {
-  int count{0};                  ///< moving obstacles per world (0 = a static world)
-  double speed_min{0.1};         ///< m/s
-  double speed_max{0.5};         ///< m/s
-  double radius_min{0.10};       ///< metres, moving circles
-  double radius_max{0.25};       ///< metres
-  double region_min{1.0};        ///< metres, side of a motion's region, drawn per obstacle
-  double region_max{3.0};        ///< metres
-  double door_min{0.6};          ///< metres, revolving door length
-  double door_max{1.2};          ///< metres
-  double yaw_rate_min{0.3};      ///< rad/s, revolving door (either sense)
-  double yaw_rate_max{1.0};      ///< rad/s
-  double linear_weight{0.3};     ///< relative frequency of linear bouncing motion
-  double waypoints_weight{0.3};  ///< relative frequency of waypoint paths
+  int count{0};                     ///< moving obstacles per world (0 = a static world)
+  double speed_min{0.1};            ///< m/s
+  double speed_max{0.5};            ///< m/s
+  double radius_min{0.10};          ///< metres, moving circles
+  double radius_max{0.25};          ///< metres
+  double region_min{1.0};           ///< metres, side of a motion's region, drawn per obstacle
+  double region_max{3.0};           ///< metres
+  double door_min{0.6};             ///< metres, revolving door length
+  double door_max{1.2};             ///< metres
+  double yaw_rate_min{0.3};         ///< rad/s, revolving door (either sense)
+  double yaw_rate_max{1.0};         ///< rad/s
+  double linear_weight{0.3};        ///< relative frequency of linear bouncing motion
+  double waypoints_weight{0.3};     ///< relative frequency of waypoint paths
   double random_walk_weight{0.25};  ///< relative frequency of random walks
-  double rotate_weight{0.15};    ///< relative frequency of revolving doors
+  double rotate_weight{0.15};       ///< relative frequency of revolving doors
 
   void visit(FieldVisitor& v) {
     v.field("count", count, "obstacles");
@@ -221,13 +221,13 @@ Scenario generate_world(const GeneratorConfig& config, std::uint64_t seed, World
 std::string drawn_family(const GeneratorConfig& config, std::uint64_t seed);
 
 struct WorldStats {
-  bool solvable{false};          ///< an exact path for the robot radius exists
-  double shortest_path{0.0};     ///< metres, exact (tangent visibility graph), +inf if none
-  double straight_line{0.0};     ///< metres, start to goal
-  double ratio{0.0};             ///< shortest_path / straight_line (>= 1)
-  double narrowest{0.0};         ///< metres, narrowest free chord across the shortest path
-  double density{0.0};           ///< occupied fraction of the arena (5 cm sample grid)
-  int obstacles{0};              ///< count
+  bool solvable{false};       ///< an exact path for the robot radius exists
+  double shortest_path{0.0};  ///< metres, exact (tangent visibility graph), +inf if none
+  double straight_line{0.0};  ///< metres, start to goal
+  double ratio{0.0};          ///< shortest_path / straight_line (>= 1)
+  double narrowest{0.0};      ///< metres, narrowest free chord across the shortest path
+  double density{0.0};        ///< occupied fraction of the arena (5 cm sample grid)
+  int obstacles{0};           ///< count
 };
 
 /// Statistics of a scenario (obstacles active at time 0). `narrowest` is the smallest width,

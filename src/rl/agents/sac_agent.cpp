@@ -13,10 +13,9 @@
 #include <ctime>
 #include <sstream>
 
+#include "rl/agents/sac_agent_testing.hpp"
 #include "rl/binary_io.hpp"
 #include "rl/nn/network.hpp"
-#include "rl/agents/sac_agent_testing.hpp"
-
 
 namespace sacnav {
 

@@ -19,9 +19,12 @@ void validate_td3_config(const Td3Config& c, const std::string& source) {
   auto bad = [&](const char* key, double value, const char* why) {
     throw InputError(source + ": td3." + key + " = " + std::to_string(value) + ": " + why);
   };
-  if (!(c.policy_noise >= 0.0 && c.policy_noise <= 2.0)) bad("policy_noise", c.policy_noise, "must be in [0, 2]");
-  if (!(c.noise_clip >= 0.0 && c.noise_clip <= 2.0)) bad("noise_clip", c.noise_clip, "must be in [0, 2]");
-  if (c.policy_delay < 1 || c.policy_delay > 100) bad("policy_delay", c.policy_delay, "must be in [1, 100]");
+  if (!(c.policy_noise >= 0.0 && c.policy_noise <= 2.0))
+    bad("policy_noise", c.policy_noise, "must be in [0, 2]");
+  if (!(c.noise_clip >= 0.0 && c.noise_clip <= 2.0))
+    bad("noise_clip", c.noise_clip, "must be in [0, 2]");
+  if (c.policy_delay < 1 || c.policy_delay > 100)
+    bad("policy_delay", c.policy_delay, "must be in [1, 100]");
   if (!(c.exploration_noise >= 0.0 && c.exploration_noise <= 2.0)) {
     bad("exploration_noise", c.exploration_noise, "must be in [0, 2]");
   }
@@ -114,17 +117,15 @@ class Td3Agent final : public Agent {
 
     // Target actions with clipped smoothing noise; targets y.
     nn::forward(actor_target_.nets[0], target_actor_act_, B);
-    const at::Tensor a_next =
-        (target_actor_act_.h.back().tanh() + noise_).clamp(-1.0, 1.0);
+    const at::Tensor a_next = (target_actor_act_.h.back().tanh() + noise_).clamp(-1.0, 1.0);
     target_act_[0].h[0].narrow(0, 0, B).narrow(1, O, A).copy_(a_next);
     target_act_[1].h[0].copy_(target_act_[0].h[0]);
     nn::forward(critic_target_.nets[0], target_act_[0], target_rows_);
     nn::forward(critic_target_.nets[1], target_act_[1], target_rows_);
     const at::Tensor qt0 = target_act_[0].h.back().view({target_rows_});
     const at::Tensor qt1 = target_act_[1].h.back().view({target_rows_});
-    const at::Tensor y =
-        reward_ + config_.gamma * (1.0 - terminal_) *
-                      at::minimum(qt0.narrow(0, 0, B), qt1.narrow(0, 0, B));
+    const at::Tensor y = reward_ + config_.gamma * (1.0 - terminal_) *
+                                       at::minimum(qt0.narrow(0, 0, B), qt1.narrow(0, 0, B));
 
     // Policy actions on the actor batch; critics over [(s, a); (s~, a_pi)].
     nn::forward(actor_.nets[0], actor_act_, B);

@@ -52,7 +52,7 @@ std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out) {
 }
 
 NetStack::NetStack(std::vector<int> layer_sizes, int stack, at::Device device)
-  : sizes(std::move(layer_sizes)), count(stack) {
+    : sizes(std::move(layer_sizes)), count(stack) {
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
     per_net += static_cast<std::int64_t>(sizes[l]) * sizes[l + 1] + sizes[l + 1];
   }
@@ -96,7 +96,7 @@ void NetStack::initialize(Rng& rng) {
 }
 
 void NetStack::adam(double lr, double eps, NetStack* target, double tau, double beta1,
-                  double beta2) {
+                    double beta2) {
   ++adam_step;
   const double bc1 = 1.0 - std::pow(beta1, static_cast<double>(adam_step));
   const double bc2 = 1.0 - std::pow(beta2, static_cast<double>(adam_step));

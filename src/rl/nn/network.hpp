@@ -46,8 +46,8 @@ struct NetStack {
 
   /// Adam (Kingma & Ba; PyTorch's formulation) on the flat buffer; if `target` is given, the
   /// Polyak update target += tau (param - target) follows in the same pass.
-  void adam(double lr, double eps, NetStack* target = nullptr, double tau = 0.0,
-            double beta1 = 0.9, double beta2 = 0.999);
+  void adam(double lr, double eps, NetStack* target = nullptr, double tau = 0.0, double beta1 = 0.9,
+            double beta2 = 0.999);
 
   /// Parameters, Adam moments and step counter (a target stack: save only `param`).
   void save(rl::ByteWriter& w) const;

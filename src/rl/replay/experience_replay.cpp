@@ -34,8 +34,9 @@ class PoolReplay final : public ExperienceReplay {
   PoolReplay(const ReplaySpec& spec, const std::string& source)
       : settings_(spec.settings),
         prioritized_(spec.prioritized),
-        buffer_(spec.obs_dim, spec.action_dim,
-                settings_.pool.rule == "fixed" ? spec.buffer_capacity : settings_.pool.max_capacity),
+        buffer_(
+            spec.obs_dim, spec.action_dim,
+            settings_.pool.rule == "fixed" ? spec.buffer_capacity : settings_.pool.max_capacity),
         target_entropy_(spec.target_entropy) {
     if (prioritized_) per_ = std::make_unique<PrioritizedReplay>(buffer_, settings_.per);
     PoolConfig pool = settings_.pool;
@@ -242,7 +243,6 @@ class PoolReplay final : public ExperienceReplay {
   Window pool_window_, episode_window_;
   Columns columns_;
 };
-
 
 class UniformReplay final : public ExperienceReplay {
  public:

@@ -32,12 +32,16 @@ void validate_replay_settings(const ReplaySettings& s, const std::string& algo, 
   if (s.per.uniform_actor_batch && replay_preset(algo) == ReplayPreset::kUniform) {
     throw InputError(source +
                      ": key 'replay.per.uniform_actor_batch': true needs prioritized replay "
-                     "(algo per-" + algo + " or ep-per-" + algo + "); algo " + algo +
+                     "(algo per-" +
+                     algo + " or ep-per-" + algo + "); algo " + algo +
                      " samples uniformly already");
   }
   if (!policy_has_entropy && s.pool.rule == "exploration") {
-    throw InputError(source + ": key 'replay.pool.rule': exploration reads the policy entropy or temperature, "
-                     "which algo " + algo + " does not have (deterministic policy): use td or fixed");
+    throw InputError(
+        source +
+        ": key 'replay.pool.rule': exploration reads the policy entropy or temperature, "
+        "which algo " +
+        algo + " does not have (deterministic policy): use td or fixed");
   }
   if (s.per.uniform_actor_batch && s.td_priority.mode == "composite" && s.td_priority.phi > 0.0) {
     throw InputError(source +

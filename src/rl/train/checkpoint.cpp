@@ -77,7 +77,8 @@ std::uint64_t run_fingerprint(const TrainConfig& config) {
   c.checkpoint_every = 0;
   // Keys added after checkpoint version 1 are dropped from the (block-style) YAML text while
   // they hold their defaults, so the fingerprint of an older run is unchanged.
-  const std::string text = without_new_default_keys(config_to_yaml(c), config_to_yaml(TrainConfig{}));
+  const std::string text =
+      without_new_default_keys(config_to_yaml(c), config_to_yaml(TrainConfig{}));
   return rl::fnv1a64(text.data(), text.size(), rl::kFnvOffsetLegacy);
 }
 

@@ -82,12 +82,9 @@ PeriodicEvaluation EvaluateStep::run_pendulum(const PolicyFile& file,
   }
   e.episodes = count;
   if (eval_json != nullptr) {
-    nlohmann::json j = {{"format", "sacnav-eval-return-1"},
-                        {"env", "pendulum"},
-                        {"policy", policy.name()},
-                        {"episodes", episodes},
-                        {"mean_return", e.mean_return},
-                        {"mean_steps", e.mean_steps}};
+    nlohmann::json j = {{"format", "sacnav-eval-return-1"}, {"env", "pendulum"},
+                        {"policy", policy.name()},          {"episodes", episodes},
+                        {"mean_return", e.mean_return},     {"mean_steps", e.mean_steps}};
     *eval_json = j.dump(2) + "\n";
   }
   return e;
@@ -95,8 +92,8 @@ PeriodicEvaluation EvaluateStep::run_pendulum(const PolicyFile& file,
 
 bool BestEvaluation::offer(const PeriodicEvaluation& e, bool nav) {
   const double offered = nav ? e.spl : e.mean_return;
-  if (known && (success_rate > e.success_rate ||
-                (success_rate == e.success_rate && !(offered > score)))) {
+  if (known &&
+      (success_rate > e.success_rate || (success_rate == e.success_rate && !(offered > score)))) {
     return false;
   }
   known = true;

@@ -80,13 +80,13 @@ std::string episodes_header(const std::vector<std::pair<std::string, double>>& e
 }
 
 std::string episode_row(const TrainingEpisode& rec) {
-  std::string row =
-      std::to_string(rec.episode) + "," + std::to_string(rec.steps) + "," +
-      csv_number(rec.episode_return) + "," + rec.outcome + "," + (rec.success ? "1" : "0") + "," +
-      csv_number(rec.alpha) + "," + csv_number(rec.entropy) + "," + csv_number(rec.critic_loss) +
-      "," + csv_number(rec.actor_loss) + "," + csv_number(rec.q_mean) + "," +
-      std::to_string(rec.updates_in_episode) + "," + std::to_string(rec.buffer_size) + "," +
-      std::to_string(rec.total_steps) + "," + std::to_string(rec.total_updates);
+  std::string row = std::to_string(rec.episode) + "," + std::to_string(rec.steps) + "," +
+                    csv_number(rec.episode_return) + "," + rec.outcome + "," +
+                    (rec.success ? "1" : "0") + "," + csv_number(rec.alpha) + "," +
+                    csv_number(rec.entropy) + "," + csv_number(rec.critic_loss) + "," +
+                    csv_number(rec.actor_loss) + "," + csv_number(rec.q_mean) + "," +
+                    std::to_string(rec.updates_in_episode) + "," + std::to_string(rec.buffer_size) +
+                    "," + std::to_string(rec.total_steps) + "," + std::to_string(rec.total_updates);
   for (const auto& [name, value] : rec.extra) row += "," + csv_number(value);
   return row + "," + csv_number(rec.wall_time) + "\n";
 }

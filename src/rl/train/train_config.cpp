@@ -51,7 +51,8 @@ void validate_train_config(const TrainConfig& c, const std::string& source) {
   if (std::find(algos.begin(), algos.end(), c.algo) == algos.end()) {
     bad("algo", "'" + c.algo + "'", "unknown algorithm (allowed: " + allowed_list(algos) + ")");
   }
-  if (c.env != "nav" && c.env != "pendulum") bad("env", "'" + c.env + "'", "allowed: nav, pendulum");
+  if (c.env != "nav" && c.env != "pendulum")
+    bad("env", "'" + c.env + "'", "allowed: nav, pendulum");
   if (c.device != "cpu" && c.device != "cuda") {
     bad("device", "'" + c.device + "'", "allowed: cpu, cuda");
   }

@@ -176,7 +176,8 @@ class Run {
   // ---- Log: the run folder's files.
   void start_files() {
     write_file_atomic(dir_ + "/config.yaml", config_to_yaml(config_));
-    if (worlds_.size() == 1) write_file_atomic(dir_ + "/scenario.yaml", scenario_to_yaml(*worlds_[0]));
+    if (worlds_.size() == 1)
+      write_file_atomic(dir_ + "/scenario.yaml", scenario_to_yaml(*worlds_[0]));
     write_file_atomic(dir_ + "/episodes.csv", training::episodes_header(replay_->columns()));
     write_file_atomic(dir_ + "/evals.csv", training::evals_header());
     meta_["seed"] = config_.seed;
@@ -221,7 +222,8 @@ class Run {
     }
     std::vector<int> recent(p_.recent_success.begin(), p_.recent_success.end());
     w.array(recent);
-    for (const Rng* rng : {&action_rng_, &update_rng_, &sample_rng_}) write_rng_state(w, rng->state());
+    for (const Rng* rng : {&action_rng_, &update_rng_, &sample_rng_})
+      write_rng_state(w, rng->state());
     write_rng_state(w, env_->rng().state());
     p_.best.save(w);
     std::vector<char> blob;
@@ -290,11 +292,10 @@ class Run {
     PolicyFile file;
     file.actor = agent_->actor_weights();
     file.action_dim = action_dim_;
-    nlohmann::json meta = {{"algo", config_.algo},         {"env", config_.env},
-                           {"scenario", config_.scenario}, {"seed", config_.seed},
-                           {"episodes", p_.episodes_done}, {"updates", agent_->updates()},
-                           {"total_steps", p_.total_steps},
-                           {"commit", options_.commit}};
+    nlohmann::json meta = {{"algo", config_.algo},          {"env", config_.env},
+                           {"scenario", config_.scenario},  {"seed", config_.seed},
+                           {"episodes", p_.episodes_done},  {"updates", agent_->updates()},
+                           {"total_steps", p_.total_steps}, {"commit", options_.commit}};
     env_->describe(file);
     file.metadata_json = meta.dump();
     return file;
@@ -365,10 +366,9 @@ class Run {
         u = actor_batch ? agent_->update(batch_, actor_batch_, update_rng_)
                         : agent_->update(batch_, update_rng_);
       } catch (const NumericalError& e) {
-        throw NumericalError(std::string(e.what()) + " in episode " +
-                             std::to_string(p_.episodes_done + 1) +
-                             "; training stopped, the last good checkpoint is " + dir_ +
-                             "/checkpoint/state.bin");
+        throw NumericalError(
+            std::string(e.what()) + " in episode " + std::to_string(p_.episodes_done + 1) +
+            "; training stopped, the last good checkpoint is " + dir_ + "/checkpoint/state.bin");
       }
       replay_->after_update(batch_, feedback(u));
       p_.alpha.add(u.alpha);

@@ -97,7 +97,8 @@ std::vector<std::shared_ptr<const Scenario>> load_validation_worlds(const TrainC
     worlds.push_back(std::make_shared<const Scenario>(std::move(scenario)));
   };
   if (!config.eval_worlds.paths.empty()) {
-    for (const std::string& path : expand_scenario_paths(config.eval_worlds.paths, "eval_worlds.paths")) {
+    for (const std::string& path :
+         expand_scenario_paths(config.eval_worlds.paths, "eval_worlds.paths")) {
       add(load_scenario(path));
     }
   }

@@ -44,8 +44,7 @@ class Agent {
   /// exploratory one with noise from `rng`. Throws NumericalError on a non-finite action.
   virtual void act(const float* obs, float* action, bool deterministic, Rng& rng) = 0;
   /// The same for `rows` observations (row-major) into `actions` (rows x action_dim).
-  virtual void act_batch(const float* obs, int rows, float* actions, bool deterministic,
-                         Rng& rng);
+  virtual void act_batch(const float* obs, int rows, float* actions, bool deterministic, Rng& rng);
 
   /// One gradient step on `batch` (batch.size == batch_size, IS weights in batch.weight), noise
   /// from `rng`. Throws NumericalError (parameters untouched) on a non-finite loss or gradient.

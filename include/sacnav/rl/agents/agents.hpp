@@ -2,8 +2,8 @@
 // The agents room's public face: each agent's settings (a section of the run config), the
 // sections together (AgentSections, which TrainConfig embeds), and a maker per agent. Adding an
 // agent: its config struct and maker here, its update in src/rl/agents/<name>_agent.cpp, one row
-// in the algorithm registry (src/rl/train/algorithms.cpp), one source line in src/rl/CMakeLists.txt.
-// Torch-free header.
+// in the algorithm registry (src/rl/train/algorithms.cpp), one source line in
+// src/rl/CMakeLists.txt. Torch-free header.
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,8 +14,9 @@
 
 namespace sacnav {
 
-/// Network and optimizer settings of every agent, and SAC's temperature. Defaults: the paper's Table I (3x512 ReLU, gamma 0.99, batch 256, both
-/// learning rates 3e-4); the rest from the SAC paper / Stable-Baselines3.
+/// Network and optimizer settings of every agent, and SAC's temperature. Defaults: the paper's
+/// Table I (3x512 ReLU, gamma 0.99, batch 256, both learning rates 3e-4); the rest from the SAC
+/// paper / Stable-Baselines3.
 struct SacConfig {
   std::vector<int> hidden{512, 512, 512};  ///< units per hidden layer (actor and critics)
   double gamma{0.99};                      ///< discount factor

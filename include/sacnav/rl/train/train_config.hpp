@@ -24,10 +24,10 @@ inline constexpr std::int64_t kFirstTestWorldSeed = 900000;
 /// start/goal pair in it. Generated worlds use seeds [seed_begin, seed_begin + count), which must
 /// stay below kFirstHeldOutWorldSeed: validation and test sets use seeds from there on.
 struct WorldsConfig {
-  std::string paths;            ///< comma-separated scenario files and folders (may be empty)
-  int count{0};                 ///< generated worlds (0: none)
-  std::int64_t seed_begin{0};   ///< generator seed of the first generated world
-  GeneratorConfig generator;    ///< family and parameters (sacnav/worlds/generator.hpp)
+  std::string paths;           ///< comma-separated scenario files and folders (may be empty)
+  int count{0};                ///< generated worlds (0: none)
+  std::int64_t seed_begin{0};  ///< generator seed of the first generated world
+  GeneratorConfig generator;   ///< family and parameters (sacnav/worlds/generator.hpp)
 
   void visit(FieldVisitor& v) {
     v.field("paths", paths);
@@ -42,10 +42,10 @@ struct WorldsConfig {
 /// use seeds [seed_begin, seed_begin + count) inside [kFirstValidationWorldSeed,
 /// kFirstTestWorldSeed): never a training or a test world.
 struct EvalWorldsConfig {
-  std::string paths;                                ///< comma-separated files and folders
-  int count{0};                                     ///< generated validation worlds
+  std::string paths;                                   ///< comma-separated files and folders
+  int count{0};                                        ///< generated validation worlds
   std::int64_t seed_begin{kFirstValidationWorldSeed};  ///< generator seed of the first one
-  GeneratorConfig generator;                        ///< family and parameters
+  GeneratorConfig generator;                           ///< family and parameters
 
   void visit(FieldVisitor& v) {
     v.field("paths", paths);
@@ -65,8 +65,8 @@ struct TrainConfig : AgentSections {
   std::int64_t seed{1};     ///< seeds every random stream of the run
   int episodes{0};          ///< budget in episodes (0: use steps)
   std::int64_t steps{0};    ///< budget in environment steps, checked at episode ends
-  std::int64_t warmup_steps{1000};        ///< uniform random actions before the first update
-  int updates_per_step{1};                ///< gradient steps per update round after warm-up
+  std::int64_t warmup_steps{1000};  ///< uniform random actions before the first update
+  int updates_per_step{1};          ///< gradient steps per update round after warm-up
   int update_every{1};  ///< environment steps between update rounds (UTD = updates_per_step / it)
   std::int64_t buffer_capacity{1000000};  ///< transitions
   int eval_every{10};         ///< episodes between deterministic evaluations (0: only at the end)
@@ -76,9 +76,9 @@ struct TrainConfig : AgentSections {
   bool keep_policies{false};  ///< also write policies/step-<total steps>.sacnav at every evaluation
   int threads{1};             ///< LibTorch intra-op and OpenBLAS threads
   std::string device{"cpu"};  ///< cpu or cuda
-  EnvConfig nav;          ///< environment settings (env nav)
-  ReplaySettings replay;  ///< PER, TD priority, experience pool (sacnav/rl/replay/...)
-  WorldsConfig worlds;    ///< more training worlds (env nav)
+  EnvConfig nav;              ///< environment settings (env nav)
+  ReplaySettings replay;      ///< PER, TD priority, experience pool (sacnav/rl/replay/...)
+  WorldsConfig worlds;        ///< more training worlds (env nav)
   EvalWorldsConfig eval_worlds;  ///< held-out validation worlds for periodic evaluations
 
   void visit(FieldVisitor& v);

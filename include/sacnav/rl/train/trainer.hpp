@@ -37,13 +37,13 @@ struct TrainingEpisode {
 /// One periodic evaluation (a row of evals.csv).
 struct PeriodicEvaluation {
   std::int64_t episode{0}, total_steps{0}, total_updates{0};
-  int episodes{0};            ///< evaluation episodes in all
-  double success_rate{0.0};   ///< fraction of episodes that reached the goal
+  int episodes{0};           ///< evaluation episodes in all
+  double success_rate{0.0};  ///< fraction of episodes that reached the goal
   double collision_rate{0.0};
   double timeout_rate{0.0};
-  double spl{0.0};            ///< mean SPL over all episodes (nav; 0 for pendulum)
-  double mean_steps{0.0};     ///< mean episode length, steps
-  double mean_return{0.0};    ///< mean return (pendulum; NaN for nav: the evaluator has no reward)
+  double spl{0.0};          ///< mean SPL over all episodes (nav; 0 for pendulum)
+  double mean_steps{0.0};   ///< mean episode length, steps
+  double mean_return{0.0};  ///< mean return (pendulum; NaN for nav: the evaluator has no reward)
 };
 
 /// Called after each training episode (progress display).
