@@ -19,6 +19,7 @@ add_library(sacnav_rl
   train/train_config.cpp
   train/training_env.cpp
   train/checkpoint.cpp
+  train/n_step.cpp
   train/run_log.cpp
   train/evaluation.cpp
   train/trainer.cpp

@@ -2,6 +2,7 @@
 // (uniform, per-, ep-per-). Adding an agent adds one row here.
 #include "sacnav/rl/train/algorithms.hpp"
 
+#include <cmath>
 #include <functional>
 
 #include "sacnav/core/error.hpp"
@@ -84,6 +85,8 @@ std::unique_ptr<Agent> make_agent(const TrainConfig& config, int obs_dim, int ac
   if (e == nullptr) throw InputError("algo = '" + config.algo + "': unknown algorithm");
   SacConfig network = config.sac;
   network.target_q_on_batch = network.target_q_on_batch || target_q_on_batch;
+  // n-step transitions (rl/train/n_step.hpp) cover n steps: the agent bootstraps with gamma^n.
+  if (config.n_step > 1) network.gamma = std::pow(config.sac.gamma, config.n_step);
   return e->make(config, obs_dim, action_dim, network, rng);
 }
 

@@ -16,8 +16,9 @@ constexpr char kMagicV1[8] = {'S', 'A', 'C', 'N', 'C', 'K', 'P', '1'};
 constexpr char kMagicV2[8] = {'S', 'A', 'C', 'N', 'C', 'K', 'P', '2'};
 
 // Keys added after checkpoint version 1: top-level keys and keys one level down ("sac.x").
-const char* const kNewKeys[] = {"eval_sampled", "eval_worlds", "td3", "n_step",
-                                "sac.critic_layer_norm"};
+const char* const kNewKeys[] = {"eval_sampled",          "eval_worlds",          "td3",
+                                "n_step",                "envs",                 "sac.critic_layer_norm",
+                                "nav.plan_probability",  "nav.plan_lookahead",   "nav.plan_clearance"};
 
 // The lines of `key` (a line "key:" at `indent` and the deeper-indented lines after it) in a
 // block-style YAML text, as [begin, end) offsets; begin == npos if absent.

@@ -18,6 +18,7 @@ void TrainConfig::visit(FieldVisitor& v) {
   v.field("warmup_steps", warmup_steps, "steps of random actions");
   v.field("updates_per_step", updates_per_step, "gradient steps per update round");
   v.field("update_every", update_every, "environment steps per update round");
+  v.field("n_step", n_step, "environment steps per stored transition (n-step return)");
   v.field("buffer_capacity", buffer_capacity, "transitions");
   v.field("eval_every", eval_every, "episodes");
   v.field("eval_episodes", eval_episodes, "fixed start/goal episodes per world");
@@ -95,6 +96,9 @@ void validate_train_config(const TrainConfig& c, const std::string& source) {
   }
   if (c.update_every < 1 || c.update_every > 1000) {
     bad("update_every", std::to_string(c.update_every), "must be in [1, 1000]");
+  }
+  if (c.n_step < 1 || c.n_step > 100) {
+    bad("n_step", std::to_string(c.n_step), "must be in [1, 100]");
   }
   if (c.buffer_capacity < 1 || c.buffer_capacity > 1000000000) {
     bad("buffer_capacity", std::to_string(c.buffer_capacity), "must be in [1, 1e9]");

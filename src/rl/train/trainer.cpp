@@ -18,6 +18,7 @@
 #include "rl/binary_io.hpp"
 #include "rl/train/checkpoint.hpp"
 #include "rl/train/evaluation.hpp"
+#include "rl/train/n_step.hpp"
 #include "rl/train/run_log.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/nn/learner_threads.hpp"
@@ -115,6 +116,8 @@ class Run {
     action_dim_ = env_->action_dim();
     replay_ = make_replay(config_, obs_dim_, action_dim_, options_.config_source);
     agent_ = make_agent(config_, obs_dim_, action_dim_, replay_->needs_target_q_on_batch(), init);
+    n_step_ = std::make_unique<training::NStepQueue>(config_.n_step, config_.sac.gamma, obs_dim_,
+                                                     action_dim_);
     batch_ = Batch(config_.sac.batch_size, obs_dim_, action_dim_);
     actor_batch_ = Batch(config_.sac.batch_size, obs_dim_, action_dim_);
     obs_.assign(obs_dim_, 0.0f);
@@ -274,12 +277,18 @@ class Run {
     // Rows written after the checkpoint (a run killed between checkpoints) are dropped.
     training::truncate_csv(dir_ + "/episodes.csv", p_.episodes_done);
     training::truncate_csv(dir_ + "/evals.csv", p_.evals_done);
-    // Rebuild the episode in flight: same start, same actions (the simulator is deterministic).
+    // Rebuild the episode in flight: same start, same actions (the simulator is deterministic),
+    // and with them its n-step queue (its transitions are in the replay already).
     if (p_.in_episode) {
       env_->rng().set_state(p_.episode_env_rng);
       env_->reset();
+      n_step_->clear();
       for (std::size_t i = 0; i < p_.episode_actions.size(); i += action_dim_) {
-        env_->step(p_.episode_actions.data() + i);
+        env_->observe(obs_.data());
+        const TrainingEnv::Step s = env_->step(p_.episode_actions.data() + i);
+        env_->observe(next_obs_.data());
+        n_step_->push(obs_.data(), p_.episode_actions.data() + i, s.reward, next_obs_.data(),
+                      s.terminated, s.truncated, nullptr);
       }
     }
     env_->rng().set_state(env_state);
@@ -329,7 +338,8 @@ class Run {
     if (final_eval) write_file_atomic(dir_ + "/eval.json", eval_json);
   }
 
-  // ---- Collect: one environment step with the exploration policy into the replay.
+  // ---- Collect: one environment step with the exploration policy into the replay (through the
+  // n-step queue: with n_step 1 every step is added as it is).
   TrainingEnv::Step collect_step() {
     env_->observe(obs_.data());
     if (p_.total_steps < config_.warmup_steps) {
@@ -339,8 +349,8 @@ class Run {
     }
     const TrainingEnv::Step s = env_->step(action_.data());
     env_->observe(next_obs_.data());
-    replay_->add(obs_.data(), action_.data(), static_cast<float>(s.reward), next_obs_.data(),
-                 s.terminated);
+    n_step_->push(obs_.data(), action_.data(), s.reward, next_obs_.data(), s.terminated,
+                  s.truncated, replay_.get());
     p_.episode_actions.insert(p_.episode_actions.end(), action_.begin(), action_.end());
     p_.ep_return += s.reward;
     ++p_.ep_steps;
@@ -429,6 +439,7 @@ class Run {
     p_.ep_return = 0.0;
     p_.ep_steps = 0;
     p_.alpha = p_.entropy = p_.critic_loss = p_.actor_loss = p_.q_mean = RunningMean{};
+    n_step_->clear();
     env_->reset();
   }
 
@@ -464,6 +475,9 @@ class Run {
       for (;;) {
         s = collect_step();
         update_step();
+        if (options_.stop_at_step > 0 && p_.total_steps == options_.stop_at_step) {
+          g_stop_signal.store(SIGINT);  // TrainOptions hook: as if SIGINT arrived now
+        }
         if (s.terminated || s.truncated) break;
         if (g_stop_signal.load() != 0) {
           checkpoint();
@@ -509,6 +523,7 @@ class Run {
   int obs_dim_{0}, action_dim_{0};
   std::unique_ptr<ExperienceReplay> replay_;
   std::unique_ptr<Agent> agent_;
+  std::unique_ptr<training::NStepQueue> n_step_;
   Batch batch_, actor_batch_;
   std::vector<float> obs_, next_obs_, action_;
   Progress p_;

@@ -20,7 +20,8 @@ bool algorithm_has_entropy(const std::string& algo);
 /// Validates the agent's own section of `config` (InputError naming `source`).
 void validate_agent_settings(const TrainConfig& config, const std::string& source);
 
-/// The agent of config.algo for obs_dim -> action_dim, initialized from `rng`.
+/// The agent of config.algo for obs_dim -> action_dim, initialized from `rng`. Its discount is
+/// sac.gamma^n_step (n-step transitions).
 std::unique_ptr<Agent> make_agent(const TrainConfig& config, int obs_dim, int action_dim,
                                   bool target_q_on_batch, Rng& rng);
 /// The replay of config.algo (config.replay resolved for it here).

@@ -68,6 +68,9 @@ struct TrainConfig : AgentSections {
   std::int64_t warmup_steps{1000};  ///< uniform random actions before the first update
   int updates_per_step{1};          ///< gradient steps per update round after warm-up
   int update_every{1};  ///< environment steps between update rounds (UTD = updates_per_step / it)
+  /// Steps per stored transition (n-step returns, bootstrapped with sac.gamma^n); 1 = one-step.
+  /// Tails cut by a time limit are dropped (docs/ALGORITHMS.md).
+  int n_step{1};
   std::int64_t buffer_capacity{1000000};  ///< transitions
   int eval_every{10};         ///< episodes between deterministic evaluations (0: only at the end)
   int eval_episodes{1};       ///< fixed start/goal episodes per world and evaluation

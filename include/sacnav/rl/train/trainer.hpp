@@ -69,6 +69,9 @@ struct TrainOptions {
   /// non-finite check fires as it would on corrupted data (0 = never). `sacnav train` sets it
   /// from the environment variable SACNAV_TESTING_NAN_AT_UPDATE.
   std::int64_t nan_at_update{0};
+  /// Testing hook: after the environment step that brings total_steps to this value, stop as on
+  /// SIGINT (checkpoint mid-episode, kInterrupted); 0 = never.
+  std::int64_t stop_at_step{0};
 };
 
 enum class TrainStatus { kFinished, kInterrupted };

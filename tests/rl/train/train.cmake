@@ -1,0 +1,7 @@
+# Tests of the training loop's room (src/rl/train): n-step returns, vectorised environments.
+# Included from tests/rl/CMakeLists.txt.
+if(TARGET sacnav_rl)
+  sacnav_add_test(n_step_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/n_step_test.cpp
+    LIBS sacnav::rl)
+endif()
