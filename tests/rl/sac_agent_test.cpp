@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "rl/agents/sac_agent_testing.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
@@ -241,12 +242,21 @@ TEST(SacAgent, LogProbStaysFiniteForSaturatedActions) {
   for (float lp : agent.per_sample().log_prob) EXPECT_TRUE(std::isfinite(lp));
 }
 
-// Central finite differences of the losses against the hand-written backward.
-TEST(SacAgent, GradientsMatchFiniteDifferences) {
+// Central finite differences of the losses against the hand-written backward; with
+// `critic_layer_norm` the critics' LayerNorm gains and biases are moved off 1 and 0 first.
+void check_gradients_by_finite_differences(bool critic_layer_norm) {
   Rng rng(4);
   SacConfig c = small_config();
   c.hidden = {12, 10};
+  c.critic_layer_norm = critic_layer_norm;
   SacAgent agent(4, 2, c, rng);
+  if (critic_layer_norm) {
+    auto critic = SacAgentTesting::parameters(agent, SacAgentTesting::Net::kCritic);
+    Rng jitter(3);
+    for (auto& x : critic) x += static_cast<float>(jitter.uniform(-0.3, 0.3));
+    SacAgentTesting::set_parameters(agent, SacAgentTesting::Net::kCritic, critic);
+    SacAgentTesting::set_parameters(agent, SacAgentTesting::Net::kTarget, critic);
+  }
   // Targets differ from the critics so the critic loss has a real target term.
   auto target = SacAgentTesting::parameters(agent, SacAgentTesting::Net::kTarget);
   for (auto& x : target) x *= 0.7f;
@@ -292,6 +302,80 @@ TEST(SacAgent, GradientsMatchFiniteDifferences) {
   check(SacAgentTesting::Net::kActor, g.actor, true);
 }
 
+TEST(SacAgent, GradientsMatchFiniteDifferences) {
+  check_gradients_by_finite_differences(false);
+}
+
+// Linear -> LayerNorm -> ReLU critics: the critic gradients (gains and biases included) and the
+// actor's gradient through the critics' LayerNorms.
+TEST(SacAgent, GradientsMatchFiniteDifferencesWithCriticLayerNorm) {
+  check_gradients_by_finite_differences(true);
+}
+
+TEST(SacAgent, CriticLayerNormAddsGainAndBiasPerHiddenUnitAndLeavesTheActorAlone) {
+  SacConfig c = small_config();
+  c.hidden = {12, 10};
+  Rng r1(30), r2(30);
+  SacAgent plain(4, 2, c, r1);
+  c.critic_layer_norm = true;
+  SacAgent normed(4, 2, c, r2);
+  const auto p = SacAgentTesting::parameters(plain, SacAgentTesting::Net::kCritic);
+  const auto n = SacAgentTesting::parameters(normed, SacAgentTesting::Net::kCritic);
+  // Per critic: (6*12 + 12) + (12*10 + 10) + (10 + 1) Linear parameters, 2 * (12 + 10) norm ones.
+  ASSERT_EQ(p.size(), 2u * (84 + 130 + 11));
+  ASSERT_EQ(n.size(), p.size() + 2u * 2 * (12 + 10));
+  // Layout per layer: weights, bias, then gain (1) and bias (0); Linear weights as the plain ones.
+  std::size_t at_p = 0, at_n = 0;
+  for (int k = 0; k < 2; ++k) {
+    for (auto [in, out, hidden] : {std::tuple{6, 12, true}, {12, 10, true}, {10, 1, false}}) {
+      for (int i = 0; i < in * out + out; ++i) EXPECT_EQ(n[at_n++], p[at_p++]);
+      if (hidden) {
+        for (int i = 0; i < out; ++i) EXPECT_EQ(n[at_n++], 1.0f);
+        for (int i = 0; i < out; ++i) EXPECT_EQ(n[at_n++], 0.0f);
+      }
+    }
+  }
+  EXPECT_EQ(SacAgentTesting::parameters(normed, SacAgentTesting::Net::kTarget), n);
+  // The actor (and so the exported policy) is the plain one.
+  EXPECT_EQ(plain.actor_weights().weight, normed.actor_weights().weight);
+  EXPECT_EQ(plain.actor_weights().sizes, normed.actor_weights().sizes);
+}
+
+TEST(SacAgent, CriticLayerNormStateRoundTripsAndIsRefusedByAPlainConfig) {
+  SacConfig c = small_config();
+  c.critic_layer_norm = true;
+  Rng rng(31);
+  SacAgent a(3, 2, c, rng);
+  const Batch b = random_batch(8, 3, 2, rng);
+  a.update(b, rng);
+  std::vector<char> state;
+  a.save(state);
+  Rng other(32);
+  SacAgent copy(3, 2, c, other);
+  copy.load(state.data(), state.size(), "normed.bin");
+  Rng n1(33), n2(33);
+  const UpdateStats s1 = a.update(b, n1), s2 = copy.update(b, n2);
+  EXPECT_EQ(s1.critic_loss, s2.critic_loss);
+  EXPECT_EQ(SacAgentTesting::parameters(a, SacAgentTesting::Net::kCritic),
+            SacAgentTesting::parameters(copy, SacAgentTesting::Net::kCritic));
+  EXPECT_EQ(SacAgentTesting::parameters(a, SacAgentTesting::Net::kTarget),
+            SacAgentTesting::parameters(copy, SacAgentTesting::Net::kTarget));
+  // Either direction between a layer-norm and a plain config fails naming the key and the file.
+  SacAgent plain(3, 2, small_config(), other);
+  std::vector<char> plain_state;
+  plain.save(plain_state);
+  for (auto [agent, data, name] :
+       {std::tuple{&plain, &state, "normed.bin"}, std::tuple{&copy, &plain_state, "plain.bin"}}) {
+    try {
+      agent->load(data->data(), data->size(), name);
+      ADD_FAILURE() << "loaded " << name << " into an agent of the other critic_layer_norm";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("sac.critic_layer_norm"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(SacAgent, SeparateActorBatchSplitsTheLosses) {
   Rng rng(21);
   SacConfig c = small_config();
@@ -326,6 +410,43 @@ TEST(SacAgent, SeparateActorBatchSplitsTheLosses) {
   agent.update(critic_batch, actor_batch, n3);
   EXPECT_EQ(agent.updates(), 1);
   EXPECT_TRUE(std::isfinite(agent.per_sample().actor_term[0]));
+}
+
+// Six updates of the default network options (no critic layer norm) on fixed batches and noise:
+// losses, mean Q and parameter sums recorded from the code before sac.critic_layer_norm existed.
+// The tolerance only absorbs another sgemm kernel's summation order; the same build was checked
+// bit for bit (episodes.csv of a Pendulum run, docs/BENCHMARKS.md).
+TEST(SacAgent, UpdatesWithoutCriticLayerNormMatchRecordedValues) {
+  Rng rng(21);
+  SacAgent agent(5, 2, small_config(), rng);
+  std::vector<double> seen;
+  for (int u = 0; u < 6; ++u) {
+    const Batch b = random_batch(8, 5, 2, rng);
+    const UpdateStats s = agent.update(b, rng);
+    seen.insert(seen.end(), {s.critic_loss, s.actor_loss, s.q_mean, s.alpha});
+  }
+  for (auto net : {SacAgentTesting::Net::kActor, SacAgentTesting::Net::kCritic,
+                   SacAgentTesting::Net::kTarget}) {
+    double sum = 0.0, abs_sum = 0.0;
+    for (float p : SacAgentTesting::parameters(agent, net)) {
+      sum += p;
+      abs_sum += std::abs(p);
+    }
+    seen.push_back(sum);
+    seen.push_back(abs_sum);
+  }
+  const std::vector<double> recorded = {1.030838609,  -1.157788396,  -0.28246665,   1,
+                                        1.350266218,  -0.6441729069, -0.2864608765, 0.999700045,
+                                        0.5385060906, -0.8575355411, -0.2823279202, 0.999402225,
+                                        0.7499887943, -0.9679614305, -0.266633898,  0.9991039774,
+                                        0.5772659779, -0.9923806787, -0.2940466106, 0.9988052328,
+                                        0.8520198464, -0.9805348516, -0.2856746614, 0.9985059578,
+                                        -2.179287656, 59.83743133,   -1.415478547,  122.4053542,
+                                        -1.342316236, 122.4950037};
+  ASSERT_EQ(seen.size(), recorded.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_NEAR(seen[i], recorded[i], 2e-5 * (1.0 + std::abs(recorded[i]))) << "value " << i;
+  }
 }
 
 TEST(SacAgent, TargetsMoveByPolyakAverage) {
@@ -475,10 +596,11 @@ TEST(SacLearning, ContextualBanditFindsOptimalAction) {
   }
 }
 
-TEST(SacLearning, ReachTaskNeedsBootstrapping) {
+void learn_reach_task(bool critic_layer_norm) {
   set_learner_threads(1);
   Rng rng(13);
   SacConfig c;
+  c.critic_layer_norm = critic_layer_norm;
   c.hidden = {32, 32};
   c.batch_size = 64;
   c.gamma = 0.9;
@@ -509,6 +631,14 @@ TEST(SacLearning, ReachTaskNeedsBootstrapping) {
     agent.act(&x, &a, true, rng);
     EXPECT_GT(a * sign, 0.3f) << "x = " << x;
   }
+}
+
+TEST(SacLearning, ReachTaskNeedsBootstrapping) {
+  learn_reach_task(false);
+}
+
+TEST(SacLearning, ReachTaskNeedsBootstrappingWithCriticLayerNorm) {
+  learn_reach_task(true);
 }
 
 }  // namespace

@@ -146,6 +146,38 @@ TEST(Td3Agent, ExportedPolicyActsLikeTheAgent) {
   }
 }
 
+// Six TD3 updates without critic layer norm on fixed batches and noise: losses, mean Q and the
+// exported actor recorded from the code before sac.critic_layer_norm existed (the tolerance only
+// absorbs another sgemm kernel's summation order).
+TEST(Td3Agent, UpdatesWithoutCriticLayerNormMatchRecordedValues) {
+  Rng rng(23);
+  auto agent = make_agent(small("td3"), 3, 1, false, rng);
+  std::vector<double> seen;
+  for (int u = 0; u < 6; ++u) {
+    const Batch b = random_batch(3, 1, rng);
+    const UpdateStats s = agent->update(b, rng);
+    seen.insert(seen.end(), {s.critic_loss, s.actor_loss, s.q_mean});
+  }
+  double sum = 0.0, abs_sum = 0.0;
+  for (const auto& layer : agent->actor_weights().weight) {
+    for (float w : layer) {
+      sum += w;
+      abs_sum += std::abs(w);
+    }
+  }
+  seen.push_back(sum);
+  seen.push_back(abs_sum);
+  const std::vector<double> recorded = {
+      0.5874673128,  0.04206911847, -0.177810654,  1.468222022,     0.02701541223,
+      -0.1950234622, 1.52665329,    0.01703041233, -0.1927638352,   1.046378732,
+      0.02068495192, -0.1910198927, 0.5468968749,  -0.002294168808, -0.1992605776,
+      1.207431674,   0.01791820675, -0.2056057304, 2.331048395,     48.8879259};
+  ASSERT_EQ(seen.size(), recorded.size());
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_NEAR(seen[i], recorded[i], 2e-5 * (1.0 + std::abs(recorded[i]))) << "value " << i;
+  }
+}
+
 TEST(Td3Agent, DelaysTheActorAndRestoresItsState) {
   Rng rng(7);
   auto agent = make_agent(small("td3"), 3, 1, false, rng);
@@ -178,6 +210,37 @@ TEST(Td3Agent, DelaysTheActorAndRestoresItsState) {
   EXPECT_THROW(copy->load(truncated.data(), truncated.size(), "test"), InputError);
   auto sac = make_agent(small("sac"), 3, 1, false, other);
   EXPECT_THROW(sac->load(state.data(), state.size(), "test"), InputError);
+}
+
+// TD3 shares the critic building blocks: with sac.critic_layer_norm its critics learn (the critic
+// loss on a fixed batch falls), the actor and its exported file are those of a plain agent, and
+// the state is refused by a plain config naming the key.
+TEST(Td3Agent, CriticLayerNormLearnsAndIsRefusedByAPlainConfig) {
+  TrainConfig normed = small("td3");
+  normed.sac.critic_layer_norm = true;
+  Rng r1(40), r2(40);
+  auto agent = make_agent(normed, 3, 1, false, r1);
+  auto plain = make_agent(small("td3"), 3, 1, false, r2);
+  EXPECT_EQ(agent->actor_weights().weight, plain->actor_weights().weight);
+  const Batch batch = random_batch(3, 1, r1);
+  double first = 0.0, last = 0.0;
+  for (int u = 0; u < 300; ++u) {
+    const UpdateStats s = agent->update(batch, r1);
+    if (u == 0) first = s.critic_loss;
+    last = s.critic_loss;
+  }
+  EXPECT_LT(last, 0.5 * first);
+  std::vector<char> state;
+  agent->save(state);
+  auto copy = make_agent(normed, 3, 1, false, r2);
+  copy->load(state.data(), state.size(), "normed.bin");
+  EXPECT_EQ(copy->actor_weights().weight, agent->actor_weights().weight);
+  try {
+    plain->load(state.data(), state.size(), "normed.bin");
+    FAIL() << "a plain TD3 config loaded a layer-norm state";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sac.critic_layer_norm"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Td3Agent, TrainedNavPolicyFileDrivesThroughTheEvaluator) {

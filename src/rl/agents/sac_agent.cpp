@@ -81,6 +81,8 @@ using nn::write_tensor;
 
 constexpr double kTwoPiConst = 2.0 * 3.14159265358979323846;
 constexpr char kAgentMagic[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'T', '1'};
+// The same layout with sac.critic_layer_norm (critic tensors hold the LayerNorm gains and biases).
+constexpr char kAgentMagicNorm[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'L', '1'};
 
 }  // namespace
 
@@ -113,15 +115,15 @@ struct SacAgent::Impl {
         device(parse_device(dev)),
         on_cpu(device.is_cpu()),
         actor(layer_sizes(od, c.hidden, 2 * ad), 1, device),
-        critic(layer_sizes(od + ad, c.hidden, 1), 2, device),
-        target(layer_sizes(od + ad, c.hidden, 1), 2, device) {
+        critic(layer_sizes(od + ad, c.hidden, 1), 2, device, c.critic_layer_norm),
+        target(layer_sizes(od + ad, c.hidden, 1), 2, device, c.critic_layer_norm) {
     const std::int64_t b = batch;
     target_rows = c.target_q_on_batch ? 2 * b : b;
     actor_act = Activations(actor.sizes, 2 * b, device);
     act1 = Activations(actor.sizes, 1, device);
     for (int k = 0; k < 2; ++k) {
-      critic_act[k] = Activations(critic.sizes, 2 * b, device);
-      target_act[k] = Activations(target.sizes, target_rows, device);
+      critic_act[k] = Activations(critic.sizes, 2 * b, device, c.critic_layer_norm);
+      target_act[k] = Activations(target.sizes, target_rows, device, c.critic_layer_norm);
     }
     const auto host = at::TensorOptions().dtype(at::kFloat);
     host_actor_in = at::zeros({2 * b, od}, host);
@@ -419,7 +421,7 @@ void SacAgent::save(std::vector<char>& out) const {
   c10::InferenceMode guard;
   const Impl& m = *impl_;
   rl::ByteWriter w(out);
-  w.bytes(kAgentMagic, sizeof(kAgentMagic));
+  w.bytes(m.config.critic_layer_norm ? kAgentMagicNorm : kAgentMagic, sizeof(kAgentMagic));
   w.pod<std::int32_t>(m.obs_dim);
   w.pod<std::int32_t>(m.action_dim);
   w.array(m.config.hidden);
@@ -443,8 +445,15 @@ void SacAgent::load(const char* data, std::size_t length, const std::string& sou
   rl::ByteReader r(data, length, source);
   char magic[sizeof(kAgentMagic)];
   r.bytes(magic, sizeof(magic));
-  if (std::memcmp(magic, kAgentMagic, sizeof(magic)) != 0) {
+  const bool plain = std::memcmp(magic, kAgentMagic, sizeof(magic)) == 0;
+  const bool normalized = std::memcmp(magic, kAgentMagicNorm, sizeof(magic)) == 0;
+  if (!plain && !normalized) {
     throw InputError(source + ": not a sacnav SAC agent state (bad magic)");
+  }
+  if (normalized != m.config.critic_layer_norm) {
+    throw InputError(source + ": the agent state was saved with sac.critic_layer_norm: " +
+                     (normalized ? "true" : "false") + ", the config has sac.critic_layer_norm: " +
+                     (m.config.critic_layer_norm ? "true" : "false"));
   }
   const auto od = r.pod<std::int32_t>();
   const auto ad = r.pod<std::int32_t>();
@@ -460,7 +469,8 @@ void SacAgent::load(const char* data, std::size_t length, const std::string& sou
   const auto alpha_v = r.pod<double>();
   const auto alpha_step = r.pod<std::int64_t>();
   // Read into temporaries first so a truncated file leaves the agent unchanged.
-  NetStack actor(m.actor.sizes, 1, m.device), critic(m.critic.sizes, 2, m.device);
+  NetStack actor(m.actor.sizes, 1, m.device),
+      critic(m.critic.sizes, 2, m.device, m.config.critic_layer_norm);
   for (NetStack* net : {&actor, &critic}) {
     net->adam_step = r.pod<std::int64_t>();
     read_tensor(r, net->param, "network parameters");

@@ -36,6 +36,8 @@ using nn::Activations;
 using nn::NetStack;
 
 constexpr char kTd3Magic[8] = {'S', 'A', 'C', 'N', 'T', 'D', '3', '1'};
+// The same layout with sac.critic_layer_norm (critic tensors hold the LayerNorm gains and biases).
+constexpr char kTd3MagicNorm[8] = {'S', 'A', 'C', 'N', 'T', 'D', 'L', '1'};
 
 class Td3Agent final : public Agent {
  public:
@@ -48,8 +50,8 @@ class Td3Agent final : public Agent {
         device_(nn::parse_device(dev)),
         actor_(nn::layer_sizes(od, c.hidden, ad), 1, device_),
         actor_target_(nn::layer_sizes(od, c.hidden, ad), 1, device_),
-        critic_(nn::layer_sizes(od + ad, c.hidden, 1), 2, device_),
-        critic_target_(nn::layer_sizes(od + ad, c.hidden, 1), 2, device_) {
+        critic_(nn::layer_sizes(od + ad, c.hidden, 1), 2, device_, c.critic_layer_norm),
+        critic_target_(nn::layer_sizes(od + ad, c.hidden, 1), 2, device_, c.critic_layer_norm) {
     validate_sac_config(c, "sac config");
     validate_td3_config(t, "td3 config");
     const std::int64_t b = batch_;
@@ -58,8 +60,8 @@ class Td3Agent final : public Agent {
     target_actor_act_ = Activations(actor_.sizes, b, device_);
     act1_ = Activations(actor_.sizes, 1, device_);
     for (int k = 0; k < 2; ++k) {
-      critic_act_[k] = Activations(critic_.sizes, 2 * b, device_);
-      target_act_[k] = Activations(critic_.sizes, target_rows_, device_);
+      critic_act_[k] = Activations(critic_.sizes, 2 * b, device_, c.critic_layer_norm);
+      target_act_[k] = Activations(critic_.sizes, target_rows_, device_, c.critic_layer_norm);
     }
     const auto host = at::TensorOptions().dtype(at::kFloat);
     host_obs_ = at::zeros({b, od}, host);
@@ -206,7 +208,7 @@ class Td3Agent final : public Agent {
   void save(std::vector<char>& out) const override {
     c10::InferenceMode guard;
     rl::ByteWriter w(out);
-    w.bytes(kTd3Magic, sizeof(kTd3Magic));
+    w.bytes(config_.critic_layer_norm ? kTd3MagicNorm : kTd3Magic, sizeof(kTd3Magic));
     w.pod<std::int32_t>(obs_dim_);
     w.pod<std::int32_t>(action_dim_);
     w.array(config_.hidden);
@@ -222,8 +224,16 @@ class Td3Agent final : public Agent {
     rl::ByteReader r(data, length, source);
     char magic[sizeof(kTd3Magic)];
     r.bytes(magic, sizeof(magic));
-    if (std::memcmp(magic, kTd3Magic, sizeof(magic)) != 0) {
+    const bool plain = std::memcmp(magic, kTd3Magic, sizeof(magic)) == 0;
+    const bool normalized = std::memcmp(magic, kTd3MagicNorm, sizeof(magic)) == 0;
+    if (!plain && !normalized) {
       throw InputError(source + ": not a sacnav TD3 agent state (bad magic)");
+    }
+    if (normalized != config_.critic_layer_norm) {
+      throw InputError(source + ": the agent state was saved with sac.critic_layer_norm: " +
+                       (normalized ? "true" : "false") +
+                       ", the config has sac.critic_layer_norm: " +
+                       (config_.critic_layer_norm ? "true" : "false"));
     }
     const auto od = r.pod<std::int32_t>();
     const auto ad = r.pod<std::int32_t>();
@@ -234,7 +244,8 @@ class Td3Agent final : public Agent {
     }
     const auto updates = r.pod<std::int64_t>();
     // Temporaries first: a truncated state leaves the agent unchanged.
-    NetStack actor(actor_.sizes, 1, device_), critic(critic_.sizes, 2, device_);
+    NetStack actor(actor_.sizes, 1, device_),
+        critic(critic_.sizes, 2, device_, config_.critic_layer_norm);
     actor.load(r);
     critic.load(r);
     at::Tensor actor_target = at::empty_like(actor_target_.param);

@@ -51,10 +51,11 @@ std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out) {
   return s;
 }
 
-NetStack::NetStack(std::vector<int> layer_sizes, int stack, at::Device device)
-    : sizes(std::move(layer_sizes)), count(stack) {
+NetStack::NetStack(std::vector<int> layer_sizes, int stack, at::Device device, bool norm)
+    : sizes(std::move(layer_sizes)), count(stack), layer_norm(norm) {
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
     per_net += static_cast<std::int64_t>(sizes[l]) * sizes[l + 1] + sizes[l + 1];
+    if (layer_norm && l + 2 < sizes.size()) per_net += 2 * sizes[l + 1];
   }
   const auto opts = at::TensorOptions().dtype(at::kFloat).device(device);
   param = at::zeros({per_net * count}, opts);
@@ -76,6 +77,14 @@ NetStack::NetStack(std::vector<int> layer_sizes, int stack, at::Device device)
       layer.b = param.narrow(0, offset, layer.out);
       layer.gb = grad.narrow(0, offset, layer.out);
       offset += layer.out;
+      if (layer_norm && l + 2 < sizes.size()) {
+        layer.norm_gain = param.narrow(0, offset, layer.out);
+        layer.g_norm_gain = grad.narrow(0, offset, layer.out);
+        offset += layer.out;
+        layer.norm_bias = param.narrow(0, offset, layer.out);
+        layer.g_norm_bias = grad.narrow(0, offset, layer.out);
+        offset += layer.out;
+      }
       nets[k].push_back(layer);
     }
   }
@@ -90,6 +99,10 @@ void NetStack::initialize(Rng& rng) {
       const std::size_t n = static_cast<std::size_t>(sizes[l]) * sizes[l + 1] + sizes[l + 1];
       for (std::size_t j = 0; j < n; ++j)
         host[i++] = static_cast<float>(rng.uniform(-bound, bound));
+      if (layer_norm && l + 2 < sizes.size()) {
+        for (int j = 0; j < sizes[l + 1]; ++j) host[i++] = 1.0f;  // gain
+        for (int j = 0; j < sizes[l + 1]; ++j) host[i++] = 0.0f;  // bias
+      }
     }
   }
   param.copy_(at::from_blob(host.data(), {per_net * count}, at::kFloat));
@@ -139,22 +152,64 @@ void NetStack::assign(const NetStack& other) {
   adam_step = other.adam_step;
 }
 
-Activations::Activations(const std::vector<int>& sizes, std::int64_t rows, at::Device device) {
+Activations::Activations(const std::vector<int>& sizes, std::int64_t rows, at::Device device,
+                         bool layer_norm) {
   const auto opts = at::TensorOptions().dtype(at::kFloat).device(device);
-  for (int s : sizes) {
-    h.push_back(at::zeros({rows, s}, opts));
-    d.push_back(at::zeros({rows, s}, opts));
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    h.push_back(at::zeros({rows, sizes[i]}, opts));
+    d.push_back(at::zeros({rows, sizes[i]}, opts));
+    const bool hidden = i > 0 && i + 1 < sizes.size();
+    normalized.push_back(layer_norm && hidden ? at::zeros({rows, sizes[i]}, opts) : at::Tensor());
+    rstd.push_back(layer_norm && hidden ? at::zeros({rows, 1}, opts) : at::Tensor());
   }
 }
 
+// LayerNorm of hidden layer l (Ba et al. 2016), with x the Linear output of one row (n units):
+//   x^ = (x - mean(x)) * rstd,  rstd = 1 / sqrt(var(x) + eps)   (biased variance)
+//   h  = relu(gain * x^ + bias)
+// x^ and rstd are kept for the backward pass.
 void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
   const int layers = static_cast<int>(net.size());
   for (int l = 0; l < layers; ++l) {
     at::Tensor out = act.h[l + 1].narrow(0, 0, rows);
-    at::addmm_out(out, net[l].b, act.h[l].narrow(0, 0, rows), net[l].w);
+    if (net[l].normalized()) {
+      at::Tensor x_hat = act.normalized[l + 1].narrow(0, 0, rows);
+      at::addmm_out(x_hat, net[l].b, act.h[l].narrow(0, 0, rows), net[l].w);
+      const auto [normalized, mean, rstd] =
+          at::native_layer_norm(x_hat, {net[l].out}, {}, {}, kLayerNormEps);
+      x_hat.copy_(normalized);
+      act.rstd[l + 1].narrow(0, 0, rows).copy_(rstd.view({rows, 1}));
+      at::addcmul_out(out, net[l].norm_bias, x_hat, net[l].norm_gain);
+    } else {
+      at::addmm_out(out, net[l].b, act.h[l].narrow(0, 0, rows), net[l].w);
+    }
     if (l + 1 < layers) out.relu_();
   }
 }
+
+namespace {
+
+// Backward through the LayerNorm of `layer` (see forward) for the rows of `dy` (the gradient at
+// its output, after the ReLU mask), in place into the gradient at the Linear output:
+//   dx = rstd * (g - mean(g) - x^ mean(g x^)),  g = gain * dy        (per row, over the units)
+// The gain and bias gradients sum dy x^ and dy over the rows [w0, w1) only.
+void layer_norm_backward(const Layer& layer, Activations& act, int index, std::int64_t w0,
+                         std::int64_t w1, std::int64_t in0, std::int64_t in1) {
+  const at::Tensor x_hat_w = act.normalized[index].narrow(0, w0, w1 - w0);
+  const at::Tensor dy_w = act.d[index].narrow(0, w0, w1 - w0);
+  at::Tensor g_gain = layer.g_norm_gain;
+  at::Tensor g_bias = layer.g_norm_bias;
+  at::sum_out(g_gain, dy_w * x_hat_w, {0});
+  at::sum_out(g_bias, dy_w, {0});
+  at::Tensor dy = act.d[index].narrow(0, in0, in1 - in0);
+  const at::Tensor x_hat = act.normalized[index].narrow(0, in0, in1 - in0);
+  const at::Tensor g = dy * layer.norm_gain;
+  const at::Tensor mean_g = g.mean(1, /*keepdim=*/true);
+  const at::Tensor mean_gx = (g * x_hat).mean(1, /*keepdim=*/true);
+  at::mul_out(dy, (g - mean_g).sub_(x_hat * mean_gx), act.rstd[index].narrow(0, in0, in1 - in0));
+}
+
+}  // namespace
 
 /// Backward from the gradient already in act.d[L] (rows [in0, in1)): weight gradients from rows
 /// [w0, w1) only (a subset of [in0, in1)); input gradients of hidden layers over [in0, in1). The
@@ -173,6 +228,7 @@ void backward(const std::vector<Layer>& net, Activations& act, std::int64_t w0, 
       at::Tensor dh = act.d[l].narrow(0, in0, in1 - in0);
       at::mm_out(dh, dz.narrow(0, in0, in1 - in0), net[l].w.t());
       at::threshold_backward_out(dh, dh, act.h[l].narrow(0, in0, in1 - in0), 0);
+      if (net[l - 1].normalized()) layer_norm_backward(net[l - 1], act, l, w0, w1, in0, in1);
     }
   }
 }

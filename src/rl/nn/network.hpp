@@ -22,26 +22,36 @@ at::Device parse_device(const std::string& device);
 std::vector<int> layer_sizes(int in, const std::vector<int>& hidden, int out);
 
 /// One fully connected layer as views into a network's flat parameter and gradient buffers.
-/// Weights are stored [in][out] so the forward pass is addmm(bias, x, W).
+/// Weights are stored [in][out] so the forward pass is addmm(bias, x, W). A hidden layer of a
+/// layer-norm stack also has a LayerNorm gain and bias over its `out` units (Linear -> LayerNorm
+/// -> ReLU), stored after its bias; the other layers leave them undefined.
 struct Layer {
   int in{0}, out{0};
   at::Tensor w, b, gw, gb;
+  at::Tensor norm_gain, norm_bias, g_norm_gain, g_norm_bias;
+  bool normalized() const { return norm_gain.defined(); }
 };
 
+/// LayerNorm epsilon (PyTorch's default).
+constexpr double kLayerNormEps = 1e-5;
+
 /// A stack of K networks of equal shape whose parameters share one flat buffer (one Adam call,
-/// one Polyak call). K = 1 for an actor, 2 for twin critics.
+/// one Polyak call). K = 1 for an actor, 2 for twin critics. With `layer_norm`, every hidden layer
+/// is followed by a LayerNorm with learnable gain and bias (DroQ / SimBa critics).
 struct NetStack {
   std::vector<int> sizes;
   int count{1};
+  bool layer_norm{false};
   std::int64_t per_net{0};
   at::Tensor param, grad, adam_m, adam_v, scratch;
   std::int64_t adam_step{0};
   std::vector<std::vector<Layer>> nets;
 
-  NetStack(std::vector<int> layer_sizes, int stack, at::Device device);
+  NetStack(std::vector<int> layer_sizes, int stack, at::Device device, bool layer_norm = false);
   int layers() const { return static_cast<int>(sizes.size()) - 1; }
 
-  /// PyTorch's default nn.Linear init, U(-1/sqrt(in), 1/sqrt(in)) for weights and biases, from rng.
+  /// PyTorch's default nn.Linear init, U(-1/sqrt(in), 1/sqrt(in)) for weights and biases, from rng;
+  /// LayerNorm gains 1 and biases 0 (no draws, so the Linear weights are those of a plain stack).
   void initialize(Rng& rng);
 
   /// Adam (Kingma & Ba; PyTorch's formulation) on the flat buffer; if `target` is given, the
@@ -58,14 +68,18 @@ struct NetStack {
 };
 
 /// Activations of one network for a fixed number of rows: h[0] input, h[l+1] output of layer l
-/// (after ReLU for hidden layers); d[l] the gradient with respect to h[l] (l >= 1).
+/// (after ReLU for hidden layers); d[l] the gradient with respect to h[l] (l >= 1). With
+/// `layer_norm`, normalized[l+1] holds the LayerNorm's normalized input (x - mean) * rstd of
+/// hidden layer l and rstd[l+1] its per-row 1 / sqrt(var + eps) ([rows, 1]).
 struct Activations {
-  std::vector<at::Tensor> h, d;
+  std::vector<at::Tensor> h, d, normalized, rstd;
   Activations() = default;
-  Activations(const std::vector<int>& sizes, std::int64_t rows, at::Device device);
+  Activations(const std::vector<int>& sizes, std::int64_t rows, at::Device device,
+              bool layer_norm = false);
 };
 
-/// h[L] = net(h[0]) over the first `rows` rows (ReLU between layers, linear output).
+/// h[L] = net(h[0]) over the first `rows` rows (ReLU between layers, linear output; LayerNorm
+/// before the ReLU of normalized layers).
 void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows);
 
 /// Backward from the gradient already in act.d[L] (rows [in0, in1)): weight gradients from rows

@@ -33,6 +33,8 @@ struct SacConfig {
   double adam_eps{1e-8};                   ///< Adam epsilon (PyTorch default)
   bool actor_uses_weights{false};          ///< apply batch.weight (PER IS weights) to actor/alpha
   bool target_q_on_batch{false};           ///< also evaluate target critics at (s, a) (PER term)
+  bool critic_layer_norm{false};  ///< LayerNorm (learnable gain, bias) after every hidden Linear
+                                  ///< of the critics and their targets (DroQ / SimBa style)
 
   void visit(FieldVisitor& v) {
     v.field("hidden", hidden, "units per hidden layer");
@@ -50,6 +52,7 @@ struct SacConfig {
     v.field("adam_eps", adam_eps, "");
     v.field("actor_uses_weights", actor_uses_weights);
     v.field("target_q_on_batch", target_q_on_batch);
+    v.field("critic_layer_norm", critic_layer_norm);
   }
 };
 /// Throws InputError naming `source` for out-of-range values.
