@@ -203,6 +203,7 @@ void run_train(TrainArgs& args, CLI::App& cmd) {
     if (cmd.count("--updates-per-step")) config.updates_per_step = args.config.updates_per_step;
     if (cmd.count("--update-every")) config.update_every = args.config.update_every;
     if (cmd.count("--n-step")) config.n_step = args.config.n_step;
+    if (cmd.count("--envs")) config.envs = args.config.envs;
     if (cmd.count("--hidden")) config.sac.hidden = parse_hidden_sizes(args.hidden, "--hidden");
     if (args.out.empty()) throw InputError("option --out: required (the run folder)");
   }
@@ -282,6 +283,10 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--n-step", c.n_step,
                   "environment steps per stored transition (n-step returns, bootstrapped with "
                   "gamma^n; 1 to 100)")
+      ->capture_default_str();
+  cmd->add_option("--envs", c.envs,
+                  "training environments stepped in lockstep (1 to 256); steps and "
+                  "--update-every count transitions, N per lockstep")
       ->capture_default_str();
   cmd->add_option("--eval-every", c.eval_every, "episodes between deterministic evaluations")
       ->capture_default_str();

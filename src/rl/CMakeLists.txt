@@ -20,6 +20,7 @@ add_library(sacnav_rl
   train/training_env.cpp
   train/checkpoint.cpp
   train/n_step.cpp
+  train/collect.cpp
   train/run_log.cpp
   train/evaluation.cpp
   train/trainer.cpp

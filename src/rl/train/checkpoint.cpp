@@ -14,11 +14,18 @@ namespace {
 
 constexpr char kMagicV1[8] = {'S', 'A', 'C', 'N', 'C', 'K', 'P', '1'};
 constexpr char kMagicV2[8] = {'S', 'A', 'C', 'N', 'C', 'K', 'P', '2'};
+constexpr char kMagicV3[8] = {'S', 'A', 'C', 'N', 'C', 'K', 'P', '3'};
 
 // Keys added after checkpoint version 1: top-level keys and keys one level down ("sac.x").
-const char* const kNewKeys[] = {"eval_sampled",          "eval_worlds",          "td3",
-                                "n_step",                "envs",                 "sac.critic_layer_norm",
-                                "nav.plan_probability",  "nav.plan_lookahead",   "nav.plan_clearance"};
+const char* const kNewKeys[] = {"eval_sampled",
+                                "eval_worlds",
+                                "td3",
+                                "n_step",
+                                "envs",
+                                "sac.critic_layer_norm",
+                                "nav.plan_probability",
+                                "nav.plan_lookahead",
+                                "nav.plan_clearance"};
 
 // The lines of `key` (a line "key:" at `indent` and the deeper-indented lines after it) in a
 // block-style YAML text, as [begin, end) offsets; begin == npos if absent.
@@ -83,9 +90,9 @@ std::uint64_t run_fingerprint(const TrainConfig& config) {
   return rl::fnv1a64(text.data(), text.size(), rl::kFnvOffsetLegacy);
 }
 
-void begin_checkpoint(std::vector<char>& out, const TrainConfig& config) {
+void begin_checkpoint(std::vector<char>& out, const TrainConfig& config, int version) {
   rl::ByteWriter w(out);
-  w.bytes(kMagicV2, sizeof(kMagicV2));
+  w.bytes(version >= 3 ? kMagicV3 : kMagicV2, sizeof(kMagicV2));
   w.pod<std::uint64_t>(run_fingerprint(config));
 }
 
@@ -99,7 +106,9 @@ OpenedCheckpoint open_checkpoint(const std::string& bytes, const std::string& pa
                                  const std::string& dir, const TrainConfig& config) {
   OpenedCheckpoint opened;
   const std::size_t magic = sizeof(kMagicV2);
-  if (bytes.size() >= magic + 16 && std::memcmp(bytes.data(), kMagicV2, magic) == 0) {
+  if (bytes.size() >= magic + 16 && std::memcmp(bytes.data(), kMagicV3, magic) == 0) {
+    opened.version = 3;
+  } else if (bytes.size() >= magic + 16 && std::memcmp(bytes.data(), kMagicV2, magic) == 0) {
     opened.version = 2;
   } else if (bytes.size() >= magic + 16 && std::memcmp(bytes.data(), kMagicV1, magic) == 0) {
     opened.version = 1;

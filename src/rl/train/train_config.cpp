@@ -19,6 +19,7 @@ void TrainConfig::visit(FieldVisitor& v) {
   v.field("updates_per_step", updates_per_step, "gradient steps per update round");
   v.field("update_every", update_every, "environment steps per update round");
   v.field("n_step", n_step, "environment steps per stored transition (n-step return)");
+  v.field("envs", envs, "training environments stepped in lockstep");
   v.field("buffer_capacity", buffer_capacity, "transitions");
   v.field("eval_every", eval_every, "episodes");
   v.field("eval_episodes", eval_episodes, "fixed start/goal episodes per world");
@@ -100,6 +101,7 @@ void validate_train_config(const TrainConfig& c, const std::string& source) {
   if (c.n_step < 1 || c.n_step > 100) {
     bad("n_step", std::to_string(c.n_step), "must be in [1, 100]");
   }
+  if (c.envs < 1 || c.envs > 256) bad("envs", std::to_string(c.envs), "must be in [1, 256]");
   if (c.buffer_capacity < 1 || c.buffer_capacity > 1000000000) {
     bad("buffer_capacity", std::to_string(c.buffer_capacity), "must be in [1, 1e9]");
   }

@@ -1,6 +1,7 @@
-// The training loop, built from small steps (RLtools' rl/loop/steps): collect one environment
-// step, an update round, the end of an episode (log), evaluate, checkpoint. The agent and the
-// replay come from the algorithm registry (algorithms.hpp); the loop knows neither type.
+// The training loop, built from small steps (RLtools' rl/loop/steps): collect one lockstep of
+// the training environments (collect.hpp), the update rounds it is due, the ends of episodes
+// (log), evaluate, checkpoint. The agent and the replay come from the algorithm registry
+// (algorithms.hpp); the loop knows neither type.
 #include "sacnav/rl/train/trainer.hpp"
 
 #include <algorithm>
@@ -17,8 +18,8 @@
 
 #include "rl/binary_io.hpp"
 #include "rl/train/checkpoint.hpp"
+#include "rl/train/collect.hpp"
 #include "rl/train/evaluation.hpp"
-#include "rl/train/n_step.hpp"
 #include "rl/train/run_log.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/nn/learner_threads.hpp"
@@ -74,19 +75,45 @@ Rng::State read_rng_state(rl::ByteReader& r) {
   return state;
 }
 
+/// The episode in flight of one training environment (mid-episode checkpoints): its start
+/// state and actions (resume replays them), its return and the means of the updates during it.
+struct EpisodeInFlight {
+  bool in_episode{false};
+  Rng::State start_rng;
+  std::vector<float> actions;
+  double ret{0.0};
+  int steps{0};
+  RunningMean alpha, entropy, critic_loss, actor_loss, q_mean;
+};
+
+void write_episode(rl::ByteWriter& w, const EpisodeInFlight& e) {
+  w.pod<std::uint8_t>(e.in_episode ? 1 : 0);
+  write_rng_state(w, e.start_rng);
+  w.array(e.actions);
+  w.pod(e.ret);
+  w.pod<std::int32_t>(e.steps);
+  for (const RunningMean* m : {&e.alpha, &e.entropy, &e.critic_loss, &e.actor_loss, &e.q_mean}) {
+    write_mean(w, *m);
+  }
+}
+void read_episode(rl::ByteReader& r, EpisodeInFlight& e) {
+  e.in_episode = r.pod<std::uint8_t>() != 0;
+  e.start_rng = read_rng_state(r);
+  r.array(e.actions);
+  e.ret = r.pod<double>();
+  e.steps = r.pod<std::int32_t>();
+  for (RunningMean* m : {&e.alpha, &e.entropy, &e.critic_loss, &e.actor_loss, &e.q_mean}) {
+    read_mean(r, *m);
+  }
+}
+
 /// Everything of a run that is not in the agent or the replay.
 struct Progress {
   std::int64_t episodes_done{0};
-  std::int64_t total_steps{0};
+  std::int64_t total_steps{0};  // transitions: N per lockstep of N environments
   std::int64_t evals_done{0};
-  double wall_time{0.0};  // seconds, summed over resumed parts
-  // The episode in flight (mid-episode checkpoints on signals).
-  bool in_episode{false};
-  Rng::State episode_env_rng;
-  std::vector<float> episode_actions;
-  double ep_return{0.0};
-  int ep_steps{0};
-  RunningMean alpha, entropy, critic_loss, actor_loss, q_mean;
+  double wall_time{0.0};                  // seconds, summed over resumed parts
+  std::vector<EpisodeInFlight> episodes;  // one per training environment
   std::deque<int> recent_success;
   training::BestEvaluation best;
 };
@@ -103,26 +130,30 @@ class Run {
     action_rng_ = root.split();
     update_rng_ = root.split();
     sample_rng_ = root.split();
-    const std::uint64_t env_seed = root.next_u64();
+    // Environment 0 has the single-environment trainer's seed; environments 1.. draw theirs
+    // after the evaluation seed, so a one-environment run keeps every stream.
+    std::vector<std::uint64_t> env_seeds{root.next_u64()};
     const std::uint64_t eval_seed = root.next_u64();
-    if (config_.env == "pendulum") {
-      env_ = std::make_unique<PendulumEnv>(env_seed);
-    } else {
-      worlds_ = load_training_worlds(config_);
-      env_ = std::make_unique<NavTrainingEnv>(worlds_, config_.nav, env_seed);
+    for (int i = 1; i < config_.envs; ++i) env_seeds.push_back(root.next_u64());
+    if (config_.env == "nav") worlds_ = load_training_worlds(config_);
+    std::vector<std::unique_ptr<TrainingEnv>> envs;
+    for (const std::uint64_t seed : env_seeds) {
+      if (config_.env == "pendulum") {
+        envs.push_back(std::make_unique<PendulumEnv>(seed));
+      } else {
+        envs.push_back(std::make_unique<NavTrainingEnv>(worlds_, config_.nav, seed));
+      }
     }
     evaluate_ = std::make_unique<training::EvaluateStep>(config_, eval_seed, worlds_);
-    obs_dim_ = env_->obs_dim();
-    action_dim_ = env_->action_dim();
+    obs_dim_ = envs[0]->obs_dim();
+    action_dim_ = envs[0]->action_dim();
+    collect_ =
+        std::make_unique<training::CollectStep>(std::move(envs), config_.n_step, config_.sac.gamma);
+    p_.episodes.resize(config_.envs);
     replay_ = make_replay(config_, obs_dim_, action_dim_, options_.config_source);
     agent_ = make_agent(config_, obs_dim_, action_dim_, replay_->needs_target_q_on_batch(), init);
-    n_step_ = std::make_unique<training::NStepQueue>(config_.n_step, config_.sac.gamma, obs_dim_,
-                                                     action_dim_);
     batch_ = Batch(config_.sac.batch_size, obs_dim_, action_dim_);
     actor_batch_ = Batch(config_.sac.batch_size, obs_dim_, action_dim_);
-    obs_.assign(obs_dim_, 0.0f);
-    next_obs_.assign(obs_dim_, 0.0f);
-    action_.assign(action_dim_, 0.0f);
   }
 
   TrainStatus run() {
@@ -205,29 +236,33 @@ class Run {
     csv << row;
   }
 
-  // ---- Checkpoint: one file, written atomically (format in checkpoint.hpp).
+  // ---- Checkpoint: one file, written atomically (format in checkpoint.hpp). One environment:
+  // version 2, byte for byte what single-environment builds wrote; N > 1: version 3, every
+  // environment's episode in flight and stream.
   void checkpoint() {
+    const int n = collect_->size();
+    const int version = n == 1 ? 2 : 3;
     std::vector<char> out;
-    training::begin_checkpoint(out, config_);
+    training::begin_checkpoint(out, config_, version);
     rl::ByteWriter w(out);
     w.pod(p_.episodes_done);
     w.pod(p_.total_steps);
     w.pod(p_.evals_done);
     w.pod(p_.wall_time + seconds_since(part_start_));
-    w.pod<std::uint8_t>(p_.in_episode ? 1 : 0);
-    write_rng_state(w, p_.episode_env_rng);
-    w.array(p_.episode_actions);
-    w.pod(p_.ep_return);
-    w.pod<std::int32_t>(p_.ep_steps);
-    for (const RunningMean* m :
-         {&p_.alpha, &p_.entropy, &p_.critic_loss, &p_.actor_loss, &p_.q_mean}) {
-      write_mean(w, *m);
+    if (version == 3) {
+      w.pod<std::uint32_t>(static_cast<std::uint32_t>(n));
+      for (int i = 0; i < n; ++i) {
+        write_episode(w, p_.episodes[i]);
+        write_rng_state(w, collect_->env(i).rng().state());
+      }
+    } else {
+      write_episode(w, p_.episodes[0]);
     }
     std::vector<int> recent(p_.recent_success.begin(), p_.recent_success.end());
     w.array(recent);
     for (const Rng* rng : {&action_rng_, &update_rng_, &sample_rng_})
       write_rng_state(w, rng->state());
-    write_rng_state(w, env_->rng().state());
+    if (version == 2) write_rng_state(w, collect_->env(0).rng().state());
     p_.best.save(w);
     std::vector<char> blob;
     agent_->save(blob);
@@ -252,19 +287,29 @@ class Run {
     p_.total_steps = r.pod<std::int64_t>();
     p_.evals_done = r.pod<std::int64_t>();
     p_.wall_time = r.pod<double>();
-    p_.in_episode = r.pod<std::uint8_t>() != 0;
-    p_.episode_env_rng = read_rng_state(r);
-    r.array(p_.episode_actions);
-    p_.ep_return = r.pod<double>();
-    p_.ep_steps = r.pod<std::int32_t>();
-    for (RunningMean* m : {&p_.alpha, &p_.entropy, &p_.critic_loss, &p_.actor_loss, &p_.q_mean}) {
-      read_mean(r, *m);
+    const int n = collect_->size();
+    std::vector<Rng::State> env_states(n);
+    if (opened.version >= 3) {
+      const auto stored = r.pod<std::uint32_t>();
+      if (stored != static_cast<std::uint32_t>(n)) {
+        throw InputError(path + ": checkpoint of " + std::to_string(stored) +
+                         " training environments, the run config has envs = " + std::to_string(n));
+      }
+      for (int i = 0; i < n; ++i) {
+        read_episode(r, p_.episodes[i]);
+        env_states[i] = read_rng_state(r);
+      }
+    } else {
+      if (n != 1)
+        throw InputError(path +
+                         ": checkpoint of 1 training environment, envs = " + std::to_string(n));
+      read_episode(r, p_.episodes[0]);
     }
     std::vector<int> recent;
     r.array(recent);
     p_.recent_success.assign(recent.begin(), recent.end());
     for (Rng* rng : {&action_rng_, &update_rng_, &sample_rng_}) rng->set_state(read_rng_state(r));
-    const Rng::State env_state = read_rng_state(r);
+    if (opened.version < 3) env_states[0] = read_rng_state(r);
     // Version 1 kept no best evaluation: the next evaluation starts the choice afresh.
     if (opened.version >= 2) p_.best.load(r);
     std::vector<char> blob;
@@ -277,21 +322,13 @@ class Run {
     // Rows written after the checkpoint (a run killed between checkpoints) are dropped.
     training::truncate_csv(dir_ + "/episodes.csv", p_.episodes_done);
     training::truncate_csv(dir_ + "/evals.csv", p_.evals_done);
-    // Rebuild the episode in flight: same start, same actions (the simulator is deterministic),
-    // and with them its n-step queue (its transitions are in the replay already).
-    if (p_.in_episode) {
-      env_->rng().set_state(p_.episode_env_rng);
-      env_->reset();
-      n_step_->clear();
-      for (std::size_t i = 0; i < p_.episode_actions.size(); i += action_dim_) {
-        env_->observe(obs_.data());
-        const TrainingEnv::Step s = env_->step(p_.episode_actions.data() + i);
-        env_->observe(next_obs_.data());
-        n_step_->push(obs_.data(), p_.episode_actions.data() + i, s.reward, next_obs_.data(),
-                      s.terminated, s.truncated, nullptr);
-      }
+    // Rebuild the episodes in flight: same start, same actions (the simulator is deterministic),
+    // and with them their n-step queues (their transitions are in the replay already).
+    for (int i = 0; i < n; ++i) {
+      const EpisodeInFlight& e = p_.episodes[i];
+      if (e.in_episode) collect_->rebuild(i, e.start_rng, e.actions);
+      collect_->env(i).rng().set_state(env_states[i]);
     }
-    env_->rng().set_state(env_state);
     meta_["resumed_at"].push_back(now_iso8601());
     write_meta();
   }
@@ -305,7 +342,7 @@ class Run {
                            {"scenario", config_.scenario},  {"seed", config_.seed},
                            {"episodes", p_.episodes_done},  {"updates", agent_->updates()},
                            {"total_steps", p_.total_steps}, {"commit", options_.commit}};
-    env_->describe(file);
+    collect_->env(0).describe(file);
     file.metadata_json = meta.dump();
     return file;
   }
@@ -338,32 +375,33 @@ class Run {
     if (final_eval) write_file_atomic(dir_ + "/eval.json", eval_json);
   }
 
-  // ---- Collect: one environment step with the exploration policy into the replay (through the
-  // n-step queue: with n_step 1 every step is added as it is).
-  TrainingEnv::Step collect_step() {
-    env_->observe(obs_.data());
-    if (p_.total_steps < config_.warmup_steps) {
-      for (auto& a : action_) a = static_cast<float>(action_rng_.uniform(-1.0, 1.0));
-    } else {
-      agent_->act(obs_.data(), action_.data(), false, action_rng_);
+  // ---- Collect: one lockstep of every environment with the exploration policy (uniform random
+  // actions during warm-up) into the replay, through the n-step queues.
+  void collect_step() {
+    const bool random = p_.total_steps < config_.warmup_steps;
+    collect_->step(*agent_, random, action_rng_, *replay_);
+    for (int i = 0; i < collect_->size(); ++i) {
+      EpisodeInFlight& e = p_.episodes[i];
+      const float* action = collect_->action(i);
+      e.actions.insert(e.actions.end(), action, action + action_dim_);
+      e.ret += collect_->result(i).reward;
+      ++e.steps;
     }
-    const TrainingEnv::Step s = env_->step(action_.data());
-    env_->observe(next_obs_.data());
-    n_step_->push(obs_.data(), action_.data(), s.reward, next_obs_.data(), s.terminated,
-                  s.truncated, replay_.get());
-    p_.episode_actions.insert(p_.episode_actions.end(), action_.begin(), action_.end());
-    p_.ep_return += s.reward;
-    ++p_.ep_steps;
-    ++p_.total_steps;
-    return s;
+    p_.total_steps += collect_->size();
   }
 
-  // ---- Update: updates_per_step gradient steps every update_every environment steps.
-  void update_step() {
-    if (p_.total_steps < config_.warmup_steps || replay_->size() < config_.sac.batch_size ||
-        p_.total_steps % config_.update_every != 0) {
-      return;
+  // ---- Update: updates_per_step gradient steps every update_every environment steps, counted
+  // in transitions: a lockstep of N environments is N environment steps, so the update-to-data
+  // ratio updates_per_step / update_every does not depend on N. `steps_before`: total_steps
+  // before the lockstep.
+  void update_step(std::int64_t steps_before) {
+    if (replay_->size() < config_.sac.batch_size) return;
+    for (std::int64_t step = steps_before + 1; step <= p_.total_steps; ++step) {
+      if (step >= config_.warmup_steps && step % config_.update_every == 0) update_round();
     }
+  }
+
+  void update_round() {
     for (int k = 0; k < config_.updates_per_step; ++k) {
       replay_->sample(batch_, sample_rng_, budget_fraction());
       const bool actor_batch = replay_->samples_actor_batch();
@@ -381,11 +419,14 @@ class Run {
             "; training stopped, the last good checkpoint is " + dir_ + "/checkpoint/state.bin");
       }
       replay_->after_update(batch_, feedback(u));
-      p_.alpha.add(u.alpha);
-      p_.entropy.add(u.entropy);
-      p_.critic_loss.add(u.critic_loss);
-      p_.actor_loss.add(u.actor_loss);
-      p_.q_mean.add(u.q_mean);
+      // The update counts in the episode of every environment.
+      for (EpisodeInFlight& e : p_.episodes) {
+        e.alpha.add(u.alpha);
+        e.entropy.add(u.entropy);
+        e.critic_loss.add(u.critic_loss);
+        e.actor_loss.add(u.actor_loss);
+        e.q_mean.add(u.q_mean);
+      }
     }
   }
 
@@ -404,22 +445,24 @@ class Run {
     return f;
   }
 
-  // ---- Log: the finished episode's row.
-  TrainingEpisode log_episode(const TrainingEnv::Step& s) {
-    p_.in_episode = false;
+  // ---- Log: the finished episode's row (environment i's episode, ended in the last lockstep).
+  TrainingEpisode log_episode(int i) {
+    EpisodeInFlight& e = p_.episodes[i];
+    const TrainingEnv::Step& s = collect_->result(i);
+    e.in_episode = false;
     ++p_.episodes_done;
     TrainingEpisode rec;
     rec.episode = static_cast<int>(p_.episodes_done);
-    rec.steps = p_.ep_steps;
-    rec.episode_return = p_.ep_return;
+    rec.steps = e.steps;
+    rec.episode_return = e.ret;
     rec.outcome = s.outcome;
     rec.success = s.success;
-    rec.alpha = p_.alpha.n ? p_.alpha.mean() : agent_->alpha();
-    rec.entropy = p_.entropy.mean();
-    rec.critic_loss = p_.critic_loss.mean();
-    rec.actor_loss = p_.actor_loss.mean();
-    rec.q_mean = p_.q_mean.mean();
-    rec.updates_in_episode = p_.critic_loss.n;
+    rec.alpha = e.alpha.n ? e.alpha.mean() : agent_->alpha();
+    rec.entropy = e.entropy.mean();
+    rec.critic_loss = e.critic_loss.mean();
+    rec.actor_loss = e.actor_loss.mean();
+    rec.q_mean = e.q_mean.mean();
+    rec.updates_in_episode = e.critic_loss.n;
     rec.total_steps = p_.total_steps;
     rec.total_updates = agent_->updates();
     rec.wall_time = p_.wall_time + seconds_since(part_start_);
@@ -432,22 +475,19 @@ class Run {
     return rec;
   }
 
-  void begin_episode() {
-    p_.in_episode = true;
-    p_.episode_env_rng = env_->rng().state();
-    p_.episode_actions.clear();
-    p_.ep_return = 0.0;
-    p_.ep_steps = 0;
-    p_.alpha = p_.entropy = p_.critic_loss = p_.actor_loss = p_.q_mean = RunningMean{};
-    n_step_->clear();
-    env_->reset();
+  void begin_episode(int i) {
+    EpisodeInFlight& e = p_.episodes[i];
+    e = EpisodeInFlight{};
+    e.in_episode = true;
+    e.start_rng = collect_->env(i).rng().state();
+    collect_->begin_episode(i);
   }
 
   void report_progress(const TrainingEpisode& rec) {
     if (!options_.on_episode) return;
     TrainProgress tp;
     tp.record = &rec;
-    tp.episodes_done = static_cast<int>(p_.episodes_done);
+    tp.episodes_done = rec.episode;
     tp.steps_done = p_.total_steps;
     tp.budget_fraction = budget_fraction();
     double sum = 0.0;
@@ -463,37 +503,54 @@ class Run {
     options_.on_episode(tp);
   }
 
-  // The loop: episodes of (collect, update) steps, then log, evaluate, checkpoint.
+  // The loop: lockstep (collect, update) steps; after each, the episodes that ended in it are
+  // logged in environment order, then evaluate and checkpoint (once, if any of those episodes
+  // reached the cadence), progress, signals. Checkpoints fall only between locksteps, so every
+  // environment is in an episode or between two. The budget is checked at episode ends: a
+  // step budget ends the run after the lockstep in which an episode ends at or past it (every
+  // episode that ended in it logged); an episode budget stops at exactly that many episodes.
+  // Episodes still in flight at the end are not logged.
   TrainStatus loop() {
     part_start_ = Clock::now();
     rate_start_ = Clock::now();
     rate_updates_ = agent_->updates();
     bool final_done = false;
-    while (!budget_reached()) {
-      if (!p_.in_episode) begin_episode();
-      TrainingEnv::Step s;
-      for (;;) {
-        s = collect_step();
-        update_step();
-        if (options_.stop_at_step > 0 && p_.total_steps == options_.stop_at_step) {
-          g_stop_signal.store(SIGINT);  // TrainOptions hook: as if SIGINT arrived now
-        }
-        if (s.terminated || s.truncated) break;
+    const bool spent = budget_reached();  // a resumed run whose budget was already spent
+    std::vector<TrainingEpisode> ended;
+    while (!spent && !final_done) {
+      for (int i = 0; i < collect_->size(); ++i) {
+        if (!p_.episodes[i].in_episode) begin_episode(i);
+      }
+      const std::int64_t steps_before = p_.total_steps;
+      collect_step();
+      update_step(steps_before);
+      if (options_.stop_at_step > steps_before && options_.stop_at_step <= p_.total_steps) {
+        g_stop_signal.store(SIGINT);  // TrainOptions hook: as if SIGINT arrived now
+      }
+      ended.clear();
+      bool eval_due = false, checkpoint_due = false;
+      for (int i = 0; i < collect_->size(); ++i) {
+        const TrainingEnv::Step& s = collect_->result(i);
+        if (!s.terminated && !s.truncated) continue;
+        ended.push_back(log_episode(i));
+        eval_due |= config_.eval_every > 0 && p_.episodes_done % config_.eval_every == 0;
+        checkpoint_due |=
+            config_.checkpoint_every > 0 && p_.episodes_done % config_.checkpoint_every == 0;
+        if (config_.episodes > 0 && budget_reached()) break;  // exactly the episode budget
+      }
+      if (ended.empty()) {
         if (g_stop_signal.load() != 0) {
           checkpoint();
           return TrainStatus::kInterrupted;
         }
+        continue;
       }
-      const TrainingEpisode rec = log_episode(s);
       const bool last = budget_reached();
       final_done = last;
-      if (last || (config_.eval_every > 0 && p_.episodes_done % config_.eval_every == 0)) {
-        evaluate_step(last);
-      }
-      const bool checkpointed = last || (config_.checkpoint_every > 0 &&
-                                         p_.episodes_done % config_.checkpoint_every == 0);
+      if (last || eval_due) evaluate_step(last);
+      const bool checkpointed = last || checkpoint_due;
       if (checkpointed) checkpoint();
-      report_progress(rec);
+      for (const TrainingEpisode& rec : ended) report_progress(rec);
       if (g_stop_signal.load() != 0 && !last) {
         if (!checkpointed) checkpoint();
         return TrainStatus::kInterrupted;
@@ -518,14 +575,12 @@ class Run {
   std::string dir_;
   std::vector<std::shared_ptr<const Scenario>> worlds_;
   Rng action_rng_, update_rng_, sample_rng_;
-  std::unique_ptr<TrainingEnv> env_;
   std::unique_ptr<training::EvaluateStep> evaluate_;
   int obs_dim_{0}, action_dim_{0};
   std::unique_ptr<ExperienceReplay> replay_;
   std::unique_ptr<Agent> agent_;
-  std::unique_ptr<training::NStepQueue> n_step_;
+  std::unique_ptr<training::CollectStep> collect_;
   Batch batch_, actor_batch_;
-  std::vector<float> obs_, next_obs_, action_;
   Progress p_;
   nlohmann::json meta_;
   Clock::time_point part_start_{Clock::now()};

@@ -4,4 +4,7 @@ if(TARGET sacnav_rl)
   sacnav_add_test(n_step_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/n_step_test.cpp
     LIBS sacnav::rl)
+  sacnav_add_test(vector_envs_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/vector_envs_test.cpp
+    LIBS sacnav::rl)
 endif()

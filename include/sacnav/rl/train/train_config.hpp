@@ -71,6 +71,10 @@ struct TrainConfig : AgentSections {
   /// Steps per stored transition (n-step returns, bootstrapped with sac.gamma^n); 1 = one-step.
   /// Tails cut by a time limit are dropped (docs/ALGORITHMS.md).
   int n_step{1};
+  /// Training environments stepped in lockstep (one batched actor forward per lockstep). Steps
+  /// count transitions (N per lockstep): steps, warmup_steps, update_every and the update-to-data
+  /// ratio mean the same for every N.
+  int envs{1};
   std::int64_t buffer_capacity{1000000};  ///< transitions
   int eval_every{10};         ///< episodes between deterministic evaluations (0: only at the end)
   int eval_episodes{1};       ///< fixed start/goal episodes per world and evaluation
