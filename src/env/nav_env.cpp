@@ -43,6 +43,15 @@ void validate_env_config(const EnvConfig& c, const std::string& source) {
   if (!(r.geodesic_cell >= 0.01 && r.geodesic_cell <= 1.0)) {
     bad("env.reward.geodesic_cell", "must be in [0.01, 1] m", r.geodesic_cell);
   }
+  if (!(c.plan_probability >= 0.0 && c.plan_probability <= 1.0)) {
+    bad("env.plan_probability", "must be in [0, 1]", c.plan_probability);
+  }
+  if (!(c.plan_lookahead > 0.0 && c.plan_lookahead <= 20.0)) {
+    bad("env.plan_lookahead", "must be in (0, 20] m", c.plan_lookahead);
+  }
+  if (!(c.plan_clearance >= 0.0 && c.plan_clearance <= 1.0)) {
+    bad("env.plan_clearance", "must be in [0, 1] m", c.plan_clearance);
+  }
   validate_observation_config(c.observation, source);
 }
 

@@ -162,10 +162,9 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
   Rng bootstrap = master.split();
 
   const ShortestPathGraph graph(*scenario, scenario->robot.radius, 0.0);
-  std::unique_ptr<ShortestPathGraph> plan_graph;
+  std::unique_ptr<GlobalPlanner> planner;
   if (config.global_plan == "shortest") {
-    plan_graph = std::make_unique<ShortestPathGraph>(
-        *scenario, scenario->robot.radius + config.plan_clearance, 0.0);
+    planner = std::make_unique<GlobalPlanner>(*scenario, config.plan_clearance, 0.0);
   }
   MetricsReference reference;
   reference.goal_tolerance = env_config.reward.goal_tolerance;
@@ -185,10 +184,8 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       // With --global-plan shortest the policy follows the exact shortest path of the world.
       ShortestPath plan;
       auto follow_plan = [&](NavEnv& e) {
-        // The plan keeps plan_clearance beyond the robot radius where the world allows (as a
-        // global planner on an inflated costmap does); else the exact-radius path.
-        plan = plan_graph->find({e.start().x, e.start().y}, e.goal());
-        if (!plan.found) plan = graph.find({e.start().x, e.start().y}, e.goal());
+        // The plan keeps plan_clearance beyond the robot radius where the world allows.
+        plan = planner->plan({e.start().x, e.start().y}, e.goal());
         if (plan.found) e.set_global_plan(plan.points, config.plan_lookahead);
       };
       const bool planned = config.global_plan == "shortest";

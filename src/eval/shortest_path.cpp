@@ -282,4 +282,14 @@ ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
   return result;
 }
 
+GlobalPlanner::GlobalPlanner(const Scenario& scenario, double clearance, double time)
+    : clear_(scenario, scenario.robot.radius + clearance, time),
+      exact_(scenario, scenario.robot.radius, time) {}
+
+ShortestPath GlobalPlanner::plan(Vec2 start, Vec2 goal) const {
+  ShortestPath path = clear_.find(start, goal);
+  if (!path.found) path = exact_.find(start, goal);
+  return path;
+}
+
 }  // namespace sacnav

@@ -20,3 +20,8 @@ if(TARGET sacnav_rl)
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/td3_agent_test.cpp
     LIBS sacnav::rl)
 endif()
+if(TARGET sacnav_rl)
+  sacnav_add_test(training_env_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/training_env_test.cpp
+    LIBS sacnav::rl)
+endif()

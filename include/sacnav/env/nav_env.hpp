@@ -69,6 +69,13 @@ struct EnvConfig {
   double fixed_pair_probability{0.0};  ///< sampled mode: chance of the scene's own pair instead
   bool require_reachable{false};  ///< sampled mode: the goal reachable from the start (geodesic)
   ObservationConfig observation;  ///< network input preset (sacnav/env/observation.hpp)
+  // Training with sub-goals (used by the training env, NavTrainingEnv): with this probability an
+  // episode follows the world's shortest path as a global plan (GlobalPlanner, the plan of
+  // `sacnav eval --global-plan shortest`), the observation's goal then the sub-goal
+  // plan_lookahead metres ahead on it. 0: never (every episode sees the real goal).
+  double plan_probability{0.0};
+  double plan_lookahead{1.0};  ///< metres along the plan to the sub-goal
+  double plan_clearance{0.1};  ///< metres the plan keeps beyond the robot radius where it can
 
   void visit(FieldVisitor& v) {
     v.section("reward", reward);
@@ -80,6 +87,9 @@ struct EnvConfig {
     v.field("fixed_pair_probability", fixed_pair_probability, "probability");
     v.field("require_reachable", require_reachable);
     v.section("observation", observation);
+    v.field("plan_probability", plan_probability, "probability");
+    v.field("plan_lookahead", plan_lookahead, "m");
+    v.field("plan_clearance", plan_clearance, "m");
   }
 };
 void validate_env_config(const EnvConfig& config, const std::string& source);

@@ -67,4 +67,19 @@ class ShortestPathGraph {
   std::vector<std::vector<Edge>> adjacency_;
 };
 
+/// The global plan a robot on a known map gets, as a global planner on an inflated costmap gives
+/// it: the shortest path keeping `clearance` metres beyond the robot radius where the world
+/// allows, else the exact-radius shortest path. One place for `sacnav eval --global-plan shortest`
+/// and for training with sub-goals (nav.plan_probability).
+class GlobalPlanner {
+ public:
+  GlobalPlanner(const Scenario& scenario, double clearance, double time = 0.0);
+  /// found = false only if the goal is unreachable even at the exact radius.
+  ShortestPath plan(Vec2 start, Vec2 goal) const;
+
+ private:
+  ShortestPathGraph clear_;
+  ShortestPathGraph exact_;
+};
+
 }  // namespace sacnav

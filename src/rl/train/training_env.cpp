@@ -67,6 +67,14 @@ void NavTrainingEnv::reset() {
   // One world: the env's stream is exactly the single-scene trainer's.
   if (worlds_.size() > 1) env_.set_scenario(worlds_[env_.rng().below(worlds_.size())]);
   env_.reset();
+  // Training with sub-goals: the draw only exists when enabled, so other runs keep their stream.
+  const EnvConfig& c = env_.config();
+  if (c.plan_probability > 0.0 && env_.rng().uniform(0.0, 1.0) < c.plan_probability) {
+    std::unique_ptr<GlobalPlanner>& planner = planners_[&env_.scenario()];
+    if (!planner) planner = std::make_unique<GlobalPlanner>(env_.scenario(), c.plan_clearance);
+    const ShortestPath plan = planner->plan({env_.start().x, env_.start().y}, env_.goal());
+    if (plan.found) env_.set_global_plan(plan.points, c.plan_lookahead);
+  }
 }
 
 std::vector<std::shared_ptr<const Scenario>> load_training_worlds(const TrainConfig& config) {

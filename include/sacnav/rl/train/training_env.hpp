@@ -2,11 +2,13 @@
 // Environments as the training loop sees them: actions in network units [-1, 1]^A, a
 // normalized observation, an episode end with its outcome. Torch-free header.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
 #include "sacnav/core/rng.hpp"
 #include "sacnav/env/nav_env.hpp"
+#include "sacnav/eval/shortest_path.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/train/train_config.hpp"
 
@@ -82,6 +84,8 @@ class NavTrainingEnv : public TrainingEnv {
  private:
   std::vector<std::shared_ptr<const Scenario>> worlds_;
   NavEnv env_;
+  // Global planners of the worlds seen so far (nav.plan_probability > 0), built on first use.
+  std::map<const Scenario*, std::unique_ptr<GlobalPlanner>> planners_;
 };
 
 }  // namespace sacnav
