@@ -11,13 +11,24 @@
       Prints a markdown table: per family (and overall) success, collision, timeout and SPL of
       each planner, with 95 % intervals, from multi-world eval.json files (sacnav eval over a
       folder). Families missing in a file are shown as '-'.
+
+  tools/generalization.py seeds SEED=EVAL_JSON [SEED=EVAL_JSON ...]
+      Seeds as the unit: per family (and overall) the success, collision, timeout and SPL of
+      every seed's policy on the same episodes, and their mean over seeds with a 95 % Student-t
+      interval (tools/report.py's mean_ci), from multi-world eval.json files.
 """
 import argparse
 import csv
 import json
 import os
+import importlib.util
 import subprocess
 import sys
+
+_spec = importlib.util.spec_from_file_location(
+    "report", os.path.join(os.path.dirname(os.path.abspath(__file__)), "report.py"))
+report = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(report)
 
 
 def summary_row(summary):
@@ -131,6 +142,51 @@ def table(args):
                   f"{g['spl']['mean']:.3f} [{g['spl']['ci_low']:.3f}, {g['spl']['ci_high']:.3f}] |")
 
 
+def load_groups(path):
+    with open(path) as f:
+        j = json.load(f)
+    groups = {g["name"]: summary_row(g["summary"]) for g in j["families"]}
+    groups["all"] = summary_row(j["aggregate"]["summary"])
+    return groups
+
+
+def seed_rows(results):
+    """[(family, metric, per-seed values, (mean, low, high, n))] over the seeds' eval.json."""
+    families = []
+    for _, groups in results:
+        for fam in groups:
+            if fam not in families and fam != "all":
+                families.append(fam)
+    families.append("all")
+    rows = []
+    for fam in families:
+        for metric in ("success", "collision", "timeout", "spl"):
+            values = []
+            for _, groups in results:
+                g = groups.get(fam)
+                if g is None:
+                    values.append(None)
+                else:
+                    values.append(g[metric]["mean"] if metric == "spl" else g[metric]["rate"])
+            rows.append((fam, metric, values, report.mean_ci(values)))
+    return rows
+
+
+def seeds(args):
+    results = []
+    for item in args.results:
+        name, path = item.split("=", 1)
+        results.append((name, load_groups(path)))
+    names = [name for name, _ in results]
+    print("| family | metric | " + " | ".join(f"seed {n}" for n in names) +
+          " | mean over seeds [95 % t-interval] |")
+    print("|---|---|" + "---|" * len(names) + "---|")
+    for fam, metric, values, (m, lo, hi, n) in seed_rows(results):
+        cells = " | ".join("-" if v is None else f"{v:.3f}" for v in values)
+        interval = f"{m:.3f} [{lo:.3f}, {hi:.3f}] (n = {n})" if n > 1 else f"{m:.3f} (n = {n})"
+        print(f"| {fam} | {metric} | {cells} | {interval} |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -142,9 +198,13 @@ def main():
     c.add_argument("--every", type=int, default=1)
     t = sub.add_parser("table")
     t.add_argument("results", nargs="+")
+    d = sub.add_parser("seeds")
+    d.add_argument("results", nargs="+")
     args = parser.parse_args()
     if args.command == "curves":
         curves(args)
+    elif args.command == "seeds":
+        seeds(args)
     else:
         table(args)
 
