@@ -449,6 +449,47 @@ TEST(SacAgent, UpdatesWithoutCriticLayerNormMatchRecordedValues) {
   }
 }
 
+// The CPU passes through LibTorch's sgemm directly (src/rl/nn) give the bits of the ATen
+// operators: losses, per-sample terms and every parameter after a few updates, with and without
+// critic layer norm, with a separate actor batch and target Q on the batch.
+TEST(SacAgent, BlasPathIsBitIdenticalToAtenOperators) {
+  for (bool layer_norm : {false, true}) {
+    SacConfig c = small_config();
+    c.hidden = {24, 16};
+    c.critic_layer_norm = layer_norm;
+    c.target_q_on_batch = true;
+    std::vector<std::vector<float>> result[2];
+    std::vector<double> stats[2];
+    for (int path = 0; path < 2; ++path) {
+      SacAgentTesting::use_blas_path(path == 1);
+      Rng rng(50);
+      SacAgent agent(7, 3, c, rng);
+      for (int u = 0; u < 5; ++u) {
+        const Batch b = random_batch(8, 7, 3, rng);
+        const Batch actor_batch = random_batch(8, 7, 3, rng);
+        const UpdateStats s = u % 2 == 0 ? agent.update(b, rng) : agent.update(b, actor_batch, rng);
+        stats[path].insert(stats[path].end(), {s.critic_loss, s.actor_loss, s.alpha, s.q_mean});
+        const PerSampleTerms& t = agent.per_sample();
+        for (const auto* v : {&t.td_q1, &t.td_q2, &t.target, &t.td_target, &t.actor_term})
+          result[path].push_back(*v);
+      }
+      for (auto net : {SacAgentTesting::Net::kActor, SacAgentTesting::Net::kCritic,
+                       SacAgentTesting::Net::kTarget}) {
+        result[path].push_back(SacAgentTesting::parameters(agent, net));
+      }
+      float obs[7] = {0.1f, -0.2f, 0.3f, 0.5f, -0.7f, 0.0f, 0.9f}, action[3];
+      agent.act(obs, action, true, rng);
+      result[path].push_back(std::vector<float>(action, action + 3));
+    }
+    SacAgentTesting::use_blas_path(true);
+    EXPECT_EQ(stats[0], stats[1]) << "layer_norm " << layer_norm;
+    ASSERT_EQ(result[0].size(), result[1].size());
+    for (std::size_t i = 0; i < result[0].size(); ++i) {
+      EXPECT_EQ(result[0][i], result[1][i]) << "array " << i << ", layer_norm " << layer_norm;
+    }
+  }
+}
+
 TEST(SacAgent, TargetsMoveByPolyakAverage) {
   Rng rng(6);
   SacConfig c = small_config();

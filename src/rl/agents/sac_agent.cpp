@@ -7,6 +7,7 @@
 #include <ATen/Parallel.h>
 #include <c10/core/InferenceMode.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -106,6 +107,20 @@ struct SacAgent::Impl {
   double target_entropy;
   std::int64_t updates{0};
   PerSampleTerms terms;
+  // Per-phase wall time of the updates (SacAgentTesting::phase_seconds), when switched on.
+  bool time_phases{false};
+  std::array<double, SacAgentTesting::kPhases> phase_seconds{};
+  std::chrono::steady_clock::time_point phase_start;
+  void phase_begin() {
+    if (time_phases) phase_start = std::chrono::steady_clock::now();
+  }
+  void phase_end(int phase) {
+    if (!time_phases) return;
+    const auto now = std::chrono::steady_clock::now();
+    phase_seconds[static_cast<std::size_t>(phase)] +=
+        std::chrono::duration<double>(now - phase_start).count();
+    phase_start = now;
+  }
 
   Impl(int od, int ad, const SacConfig& c, Rng& rng, const std::string& dev)
       : obs_dim(od),
@@ -210,10 +225,12 @@ struct SacAgent::Impl {
     const double lo = config.log_std_min, hi = config.log_std_max;
 
     // Inputs and policy noise.
+    phase_begin();
     stage_batch(bt, ab);
     float* e = host_eps.data_ptr<float>();
     for (std::int64_t i = 0; i < 2 * B * A; ++i) e[i] = static_cast<float>(rng.normal());
     upload(host_eps, eps);
+    phase_end(0);
 
     // One actor forward over [next_obs; obs]; tanh-Gaussian sample and log-probability.
     forward(actor.nets[0], actor_act, 2 * B);
@@ -233,6 +250,7 @@ struct SacAgent::Impl {
     const at::Tensor log_prob_pi = log_prob.narrow(0, B, B);
     const at::Tensor a_next = a.narrow(0, 0, B);
     const at::Tensor a_pi = a.narrow(0, B, B);
+    phase_end(1);
 
     // Targets: min of the target critics at (s', a') minus the entropy term.
     target_act[0].h[0].narrow(0, 0, B).narrow(1, O, A).copy_(a_next);
@@ -244,6 +262,7 @@ struct SacAgent::Impl {
     const at::Tensor min_qt_next = at::minimum(qt0.narrow(0, 0, B), qt1.narrow(0, 0, B));
     const at::Tensor y =
         reward + config.gamma * (1.0 - terminal) * (min_qt_next - alpha * log_prob_next);
+    phase_end(2);
 
     // Critics over [(s, a); (s, a_pi)].
     critic_act[0].h[0].narrow(0, B, B).narrow(1, O, A).copy_(a_pi);
@@ -271,6 +290,7 @@ struct SacAgent::Impl {
     critic_act[0].d.back().view({2 * B}).narrow(0, B, B).copy_(actor_w * first_is_min * (-inv_b));
     critic_act[1].d.back().view({2 * B}).narrow(0, B, B).copy_(actor_w * (1.0 - first_is_min) *
                                                                (-inv_b));
+    phase_end(3);
 
     // Critic backward: weight gradients from the critic loss only; dL_actor/da from rows [B, 2B).
     for (int k = 0; k < 2; ++k) {
@@ -284,6 +304,8 @@ struct SacAgent::Impl {
       }
     }
 
+    phase_end(4);
+
     // Actor head gradients (rows [B, 2B)) and actor backward.
     const at::Tensor a_b = a_pi;
     const at::Tensor eps_b = eps.narrow(0, B, B);
@@ -296,6 +318,7 @@ struct SacAgent::Impl {
     d_out.narrow(1, 0, A).copy_(grad_u);
     d_out.narrow(1, A, A).copy_((grad_u * std_b * eps_b - coef) * inside);
     backward(actor.nets[0], actor_act, B, 2 * B, B, 2 * B);
+    phase_end(5);
 
     // Scalars; refuse to step on non-finite losses or gradients.
     const at::Tensor alpha_signal = (actor_w * (log_prob_pi + target_entropy)).mean();
@@ -320,6 +343,7 @@ struct SacAgent::Impl {
     stats.alpha = alpha;
     stats.entropy = -s[3];
     stats.q_mean = s[4];
+    phase_end(6);
     if (!step) return stats;
 
     // Steps: critics, actor, temperature (Adam on log alpha), then Polyak targets.
@@ -335,6 +359,7 @@ struct SacAgent::Impl {
       log_alpha -= config.alpha_lr / bc1 * alpha_m / (std::sqrt(alpha_v / bc2) + config.adam_eps);
     }
     ++updates;
+    phase_end(7);
 
     // Per-sample terms for prioritized replay.
     at::Tensor td_target;
@@ -351,6 +376,7 @@ struct SacAgent::Impl {
     for (int i = 0; i < 6; ++i) {
       std::memcpy(dst[i]->data(), p + static_cast<std::size_t>(i) * B, sizeof(float) * B);
     }
+    phase_end(8);
     return stats;
   }
 
@@ -523,6 +549,24 @@ SacAgentTesting::Gradients SacAgentTesting::gradients(SacAgent& agent, const Bat
   copy_to_host(m.critic.grad, g.critic);
   copy_to_host(m.actor.grad, g.actor);
   return g;
+}
+
+const char* const SacAgentTesting::kPhaseNames[kPhases] = {
+    "stage_and_noise",           "actor_forward_and_head", "target_forward",
+    "critic_forward_and_losses", "critic_backward",        "actor_backward",
+    "scalars_and_checks",        "adam_and_polyak",        "per_sample_terms"};
+
+void SacAgentTesting::time_phases(SacAgent& agent, bool on) {
+  agent.impl_->time_phases = on;
+  agent.impl_->phase_seconds.fill(0.0);
+}
+
+std::array<double, SacAgentTesting::kPhases> SacAgentTesting::phase_seconds(const SacAgent& agent) {
+  return agent.impl_->phase_seconds;
+}
+
+void SacAgentTesting::use_blas_path(bool on) {
+  nn::set_blas_path(on);
 }
 
 std::vector<float> SacAgentTesting::parameters(const SacAgent& agent, Net net) {

@@ -1,5 +1,7 @@
 #pragma once
-// White-box access to SacAgent for unit tests (gradient checks, target updates). Not installed.
+// White-box access to SacAgent for unit tests (gradient checks, target updates) and the learner
+// benchmark's per-phase timing. Not installed.
+#include <array>
 #include <vector>
 
 #include "sacnav/rl/agents/sac_agent.hpp"
@@ -20,6 +22,16 @@ struct SacAgentTesting {
   /// Flat parameters: per network, per layer, weights [in][out] then bias (critics: both).
   static std::vector<float> parameters(const SacAgent& agent, Net net);
   static void set_parameters(SacAgent& agent, Net net, const std::vector<float>& values);
+
+  /// Where an update's time goes (bench/rl/sac_bench.cpp): wall seconds per phase, summed over
+  /// the updates since time_phases(agent, true) (which resets them); off by default.
+  static constexpr int kPhases = 9;
+  static const char* const kPhaseNames[kPhases];
+  static void time_phases(SacAgent& agent, bool on);
+  static std::array<double, kPhases> phase_seconds(const SacAgent& agent);
+  /// False: every agent's CPU passes take the ATen operators instead of the direct BLAS path
+  /// (src/rl/nn/network.hpp), for the equivalence tests. Process-wide; true by default.
+  static void use_blas_path(bool on);
 };
 
 }  // namespace sacnav

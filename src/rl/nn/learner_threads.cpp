@@ -13,6 +13,9 @@
 
 extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
 extern "C" int openblas_get_parallel() __attribute__((weak));
+extern "C" int openblas_get_num_threads() __attribute__((weak));
+extern "C" char* openblas_get_corename() __attribute__((weak));
+extern "C" char* openblas_get_config() __attribute__((weak));
 
 namespace sacnav {
 
@@ -42,7 +45,16 @@ std::string learner_threading() {
                      : blas_parallel == 1 ? "openblas-pthreads"
                      : blas_parallel == 2 ? "openblas-openmp"
                                           : "not openblas";
-  return std::string(blas) + ", aten threads " + std::to_string(at::get_num_threads());
+  std::string out = std::string(blas);
+  // The kernel OpenBLAS picked for this CPU (or the one OPENBLAS_CORETYPE forces) and its build.
+  if (openblas_get_corename != nullptr) out += " core " + std::string(openblas_get_corename());
+  if (openblas_get_num_threads != nullptr) {
+    out += ", blas threads " + std::to_string(openblas_get_num_threads());
+  }
+  out += ", aten threads " + std::to_string(at::get_num_threads()) + ", interop threads " +
+         std::to_string(at::get_num_interop_threads());
+  if (openblas_get_config != nullptr) out += " (" + std::string(openblas_get_config()) + ")";
+  return out;
 }
 
 bool cuda_available() {

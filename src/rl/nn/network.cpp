@@ -1,6 +1,12 @@
 // Shared network building blocks of the agents: see network.hpp.
 #include "rl/nn/network.hpp"
 
+#include <dlfcn.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -22,24 +28,72 @@ at::Device parse_device(const std::string& device) {
 namespace {
 
 // Adam step (PyTorch's formulas: m = lerp(m, g, 1 - b1), v = b2 v + (1 - b2) g^2,
-// p -= lr / bc1 * m / (sqrt(v) / sqrt(bc2) + eps)) and optional Polyak averaging into `target`.
-// Plain loops vectorized for the running CPU (no -march flags exported).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void fused_adam_cpu(
-    float* __restrict p, const float* __restrict g, float* __restrict m, float* __restrict v,
-    std::int64_t n, float b1, float b2, float step, float inv_sqrt_bc2, float eps,
-    float* __restrict target, float tau) {
-  const float w1 = 1.0f - b1, w2 = 1.0f - b2;
-  for (std::int64_t i = 0; i < n; ++i) {
+// p -= lr / bc1 * m / (sqrt(v) / sqrt(bc2) + eps)) and optional Polyak averaging into `target`
+// (target += tau (p - target)) in the same pass over memory. The scalar loop is the definition;
+// the AVX2 version does the same IEEE operations in the same order 8 lanes at a time (no FMA:
+// the build contracts none either), so both give the same bits. (The compiler does not vectorize
+// the scalar loop itself: std::sqrt may set errno, and no -f flags are exported.)
+struct AdamStep {
+  float w1, b2, w2, step, inv_sqrt_bc2, eps, tau;
+};
+
+inline void adam_scalar(float* __restrict p, const float* __restrict g, float* __restrict m,
+                        float* __restrict v, std::int64_t begin, std::int64_t end,
+                        const AdamStep& k, float* __restrict target) {
+  for (std::int64_t i = begin; i < end; ++i) {
     const float gi = g[i];
-    const float mi = m[i] + w1 * (gi - m[i]);
-    const float vi = b2 * v[i] + w2 * gi * gi;
+    const float mi = m[i] + k.w1 * (gi - m[i]);
+    const float vi = k.b2 * v[i] + k.w2 * gi * gi;
     m[i] = mi;
     v[i] = vi;
-    p[i] -= step * mi / (std::sqrt(vi) * inv_sqrt_bc2 + eps);
+    const float pi = p[i] - k.step * mi / (std::sqrt(vi) * k.inv_sqrt_bc2 + k.eps);
+    p[i] = pi;
+    if (target != nullptr) target[i] += k.tau * (pi - target[i]);
   }
-  if (target != nullptr) {
-    for (std::int64_t i = 0; i < n; ++i) target[i] += tau * (p[i] - target[i]);
+}
+
+#if defined(__x86_64__)
+__attribute__((target("avx2"))) void adam_avx2(float* __restrict p, const float* __restrict g,
+                                               float* __restrict m, float* __restrict v,
+                                               std::int64_t n, const AdamStep& k,
+                                               float* __restrict target) {
+  const __m256 w1 = _mm256_set1_ps(k.w1), b2 = _mm256_set1_ps(k.b2), w2 = _mm256_set1_ps(k.w2);
+  const __m256 step = _mm256_set1_ps(k.step), inv = _mm256_set1_ps(k.inv_sqrt_bc2);
+  const __m256 eps = _mm256_set1_ps(k.eps), tau = _mm256_set1_ps(k.tau);
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 gi = _mm256_loadu_ps(g + i), m0 = _mm256_loadu_ps(m + i);
+    const __m256 mi = _mm256_add_ps(m0, _mm256_mul_ps(w1, _mm256_sub_ps(gi, m0)));
+    const __m256 vi = _mm256_add_ps(_mm256_mul_ps(b2, _mm256_loadu_ps(v + i)),
+                                    _mm256_mul_ps(_mm256_mul_ps(w2, gi), gi));
+    _mm256_storeu_ps(m + i, mi);
+    _mm256_storeu_ps(v + i, vi);
+    const __m256 den = _mm256_add_ps(_mm256_mul_ps(_mm256_sqrt_ps(vi), inv), eps);
+    const __m256 pi =
+        _mm256_sub_ps(_mm256_loadu_ps(p + i), _mm256_div_ps(_mm256_mul_ps(step, mi), den));
+    _mm256_storeu_ps(p + i, pi);
+    if (target != nullptr) {
+      const __m256 t = _mm256_loadu_ps(target + i);
+      _mm256_storeu_ps(target + i, _mm256_add_ps(t, _mm256_mul_ps(tau, _mm256_sub_ps(pi, t))));
+    }
   }
+  adam_scalar(p, g, m, v, i, n, k, target);
+}
+
+#endif
+
+void fused_adam_cpu(float* __restrict p, const float* __restrict g, float* __restrict m,
+                    float* __restrict v, std::int64_t n, float b1, float b2, float step,
+                    float inv_sqrt_bc2, float eps, float* __restrict target, float tau) {
+  const AdamStep k{1.0f - b1, b2, 1.0f - b2, step, inv_sqrt_bc2, eps, tau};
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    adam_avx2(p, g, m, v, n, k, target);
+    return;
+  }
+#endif
+  adam_scalar(p, g, m, v, 0, n, k, target);
 }
 
 }  // namespace
@@ -168,18 +222,107 @@ Activations::Activations(const std::vector<int>& sizes, std::int64_t rows, at::D
 //   x^ = (x - mean(x)) * rstd,  rstd = 1 / sqrt(var(x) + eps)   (biased variance)
 //   h  = relu(gain * x^ + bias)
 // x^ and rstd are kept for the backward pass.
+namespace {
+
+// The layer-norm part of forward() for layer l (both paths).
+void layer_norm_forward(const Layer& layer, Activations& act, int l, std::int64_t rows) {
+  at::Tensor out = act.h[l + 1].narrow(0, 0, rows);
+  at::Tensor x_hat = act.normalized[l + 1].narrow(0, 0, rows);
+  at::addmm_out(x_hat, layer.b, act.h[l].narrow(0, 0, rows), layer.w);
+  const auto [normalized, mean, rstd] =
+      at::native_layer_norm(x_hat, {layer.out}, {}, {}, kLayerNormEps);
+  x_hat.copy_(normalized);
+  act.rstd[l + 1].narrow(0, 0, rows).copy_(rstd.view({rows, 1}));
+  at::addcmul_out(out, layer.norm_bias, x_hat, layer.norm_gain);
+}
+
+using SgemmFn = void (*)(const char*, const char*, const int*, const int*, const int*, const float*,
+                         const float*, const int*, const float*, const int*, const float*, float*,
+                         const int*);
+
+// The BLAS sgemm LibTorch itself calls (its libblas is loaded with it), or null.
+SgemmFn blas_sgemm() {
+  static const SgemmFn fn = reinterpret_cast<SgemmFn>(dlsym(RTLD_DEFAULT, "sgemm_"));
+  return fn;
+}
+
+// Column-major C[m,n] = op(A) op(B) + beta C through sgemm, with the leading dimensions of
+// degenerate sizes normalized as ATen's cpublas::gemm does: the very call at::addmm_out and
+// at::mm_out make for these row-major operands, so the results are bit-identical to theirs.
+void gemm(char ta, char tb, int m, int n, int k, const float* a, int lda, const float* b, int ldb,
+          float beta, float* c, int ldc) {
+  if (n == 1) ldc = m;
+  if (ta != 'n') {
+    if (m == 1) lda = k;
+  } else if (k == 1) {
+    lda = m;
+  }
+  if (tb != 'n') {
+    if (k == 1) ldb = n;
+  } else if (n == 1) {
+    ldb = k;
+  }
+  const float alpha = 1.0f;
+  blas_sgemm()(&ta, &tb, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc);
+}
+
+float* rows_of(const at::Tensor& t, std::int64_t row) {
+  return t.data_ptr<float>() + row * t.size(1);
+}
+
+}  // namespace
+
+namespace {
+std::atomic<bool> g_blas_path{true};
+}  // namespace
+
+void set_blas_path(bool enabled) {
+  g_blas_path = enabled;
+}
+
+bool blas_path_available(const at::Tensor& t) {
+  return g_blas_path && t.is_cpu() && blas_sgemm() != nullptr;
+}
+
+void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
+  const int layers = static_cast<int>(net.size());
+  const int n = static_cast<int>(rows);
+  for (int l = 0; l < layers; ++l) {
+    const Layer& layer = net[l];
+    if (layer.normalized()) {
+      layer_norm_forward(layer, act, l, rows);
+    } else {
+      // out = bias (each row), then out += x W: row-major x W is column-major W^T x^T.
+      float* out = rows_of(act.h[l + 1], 0);
+      const float* bias = layer.b.data_ptr<float>();
+      for (int r = 0; r < n; ++r) {
+        std::memcpy(out + static_cast<std::size_t>(r) * layer.out, bias, sizeof(float) * layer.out);
+      }
+      gemm('n', 'n', layer.out, n, layer.in, layer.w.data_ptr<float>(), layer.out,
+           rows_of(act.h[l], 0), layer.in, 1.0f, out, layer.out);
+    }
+    if (l + 1 < layers) {
+      float* out = rows_of(act.h[l + 1], 0);
+      const std::int64_t count = rows * layer.out;
+      for (std::int64_t i = 0; i < count; ++i) out[i] = out[i] < 0.0f ? 0.0f : out[i];
+    }
+  }
+}
+
 void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
+  if (blas_path_available(act.h[0])) {
+    forward_blas(net, act, rows);
+  } else {
+    forward_aten(net, act, rows);
+  }
+}
+
+void forward_aten(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
   const int layers = static_cast<int>(net.size());
   for (int l = 0; l < layers; ++l) {
     at::Tensor out = act.h[l + 1].narrow(0, 0, rows);
     if (net[l].normalized()) {
-      at::Tensor x_hat = act.normalized[l + 1].narrow(0, 0, rows);
-      at::addmm_out(x_hat, net[l].b, act.h[l].narrow(0, 0, rows), net[l].w);
-      const auto [normalized, mean, rstd] =
-          at::native_layer_norm(x_hat, {net[l].out}, {}, {}, kLayerNormEps);
-      x_hat.copy_(normalized);
-      act.rstd[l + 1].narrow(0, 0, rows).copy_(rstd.view({rows, 1}));
-      at::addcmul_out(out, net[l].norm_bias, x_hat, net[l].norm_gain);
+      layer_norm_forward(net[l], act, l, rows);
     } else {
       at::addmm_out(out, net[l].b, act.h[l].narrow(0, 0, rows), net[l].w);
     }
@@ -211,11 +354,41 @@ void layer_norm_backward(const Layer& layer, Activations& act, int index, std::i
 
 }  // namespace
 
-/// Backward from the gradient already in act.d[L] (rows [in0, in1)): weight gradients from rows
-/// [w0, w1) only (a subset of [in0, in1)); input gradients of hidden layers over [in0, in1). The
-/// first layer's input gradient is not computed here.
+void backward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t w0,
+                   std::int64_t w1, std::int64_t in0, std::int64_t in1) {
+  const int layers = static_cast<int>(net.size());
+  for (int l = layers - 1; l >= 0; --l) {
+    const Layer& layer = net[l];
+    const float* dz = rows_of(act.d[l + 1], 0);
+    // gW = x^T dz over rows [w0, w1) (column-major: gW^T = dz^T x); gb = column sums of dz.
+    gemm('n', 't', layer.out, layer.in, static_cast<int>(w1 - w0), dz + w0 * layer.out, layer.out,
+         rows_of(act.h[l], w0), layer.in, 0.0f, layer.gw.data_ptr<float>(), layer.out);
+    at::Tensor gb = layer.gb;
+    at::sum_out(gb, act.d[l + 1].narrow(0, w0, w1 - w0), {0});
+    if (l > 0) {
+      // dh = dz W^T over rows [in0, in1), then the ReLU mask of h[l].
+      float* dh = rows_of(act.d[l], in0);
+      gemm('t', 'n', layer.in, static_cast<int>(in1 - in0), layer.out, layer.w.data_ptr<float>(),
+           layer.out, dz + in0 * layer.out, layer.out, 0.0f, dh, layer.in);
+      const float* h = rows_of(act.h[l], in0);
+      const std::int64_t count = (in1 - in0) * layer.in;
+      for (std::int64_t i = 0; i < count; ++i) dh[i] = h[i] <= 0.0f ? 0.0f : dh[i];
+      if (net[l - 1].normalized()) layer_norm_backward(net[l - 1], act, l, w0, w1, in0, in1);
+    }
+  }
+}
+
 void backward(const std::vector<Layer>& net, Activations& act, std::int64_t w0, std::int64_t w1,
               std::int64_t in0, std::int64_t in1) {
+  if (blas_path_available(act.h[0])) {
+    backward_blas(net, act, w0, w1, in0, in1);
+  } else {
+    backward_aten(net, act, w0, w1, in0, in1);
+  }
+}
+
+void backward_aten(const std::vector<Layer>& net, Activations& act, std::int64_t w0,
+                   std::int64_t w1, std::int64_t in0, std::int64_t in1) {
   const int layers = static_cast<int>(net.size());
   for (int l = layers - 1; l >= 0; --l) {
     const at::Tensor dz = act.d[l + 1];

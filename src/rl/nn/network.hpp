@@ -88,6 +88,20 @@ void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows)
 void backward(const std::vector<Layer>& net, Activations& act, std::int64_t w0, std::int64_t w1,
               std::int64_t in0, std::int64_t in1);
 
+/// The two implementations forward() and backward() choose between. On the CPU the BLAS path
+/// calls LibTorch's own sgemm on the buffers directly (the same calls at::addmm_out / at::mm_out
+/// make, so bit-identical results) with the bias rows and ReLU masks as plain loops: no operator
+/// dispatch or tensor views per layer. The ATen path runs anywhere (CUDA).
+bool blas_path_available(const at::Tensor& t);
+/// Tests only: false makes every CPU pass take the ATen path (default true).
+void set_blas_path(bool enabled);
+void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t rows);
+void forward_aten(const std::vector<Layer>& net, Activations& act, std::int64_t rows);
+void backward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t w0,
+                   std::int64_t w1, std::int64_t in0, std::int64_t in1);
+void backward_aten(const std::vector<Layer>& net, Activations& act, std::int64_t w0,
+                   std::int64_t w1, std::int64_t in0, std::int64_t in1);
+
 /// Matrix products {m, k, n, transpose_a, transpose_b} of a forward over `rows` rows.
 void append_forward_shapes(std::vector<std::array<int, 5>>& shapes, const std::vector<int>& sizes,
                            int rows);

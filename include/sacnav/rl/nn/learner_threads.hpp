@@ -10,7 +10,10 @@ namespace sacnav {
 /// if OpenBLAS shares it (OpenMP build) or to 1 if OpenBLAS has its own (pthreads build), so the
 /// two pools never oversubscribe the cores; inter-op threads to 1.
 void set_learner_threads(int threads);
-/// The BLAS threading in use, e.g. "openblas-pthreads, aten threads 1" (for logs and benchmarks).
+/// The BLAS in use, its kernel and the thread pools, e.g. "openblas-pthreads core Haswell, blas
+/// threads 1, aten threads 1, interop threads 1 (OpenBLAS 0.3.21 DYNAMIC_ARCH ...)" (for logs and
+/// benchmarks; the kernel is OpenBLAS's own choice for this CPU unless OPENBLAS_CORETYPE forces
+/// one).
 std::string learner_threading();
 /// True if LibTorch was built with CUDA and a device is present.
 bool cuda_available();
