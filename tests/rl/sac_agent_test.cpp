@@ -567,6 +567,33 @@ TEST(SacAgent, ExportedPolicyMatchesDeterministicAct) {
   EXPECT_LE(std::abs(sampled[0]), 1.0f);
 }
 
+// One forward for N observations: the actions of N act() calls (to rounding), the same noise
+// stream (the generators end in the same state), and N = 1 and a larger N after a smaller one.
+TEST(SacAgent, ActBatchMatchesOneActPerObservation) {
+  Rng rng(60);
+  SacAgent agent(9, 2, small_config(), rng);
+  const Batch b = random_batch(8, 9, 2, rng);
+  agent.update(b, rng);
+  for (int rows : {5, 1, 16}) {
+    std::vector<float> obs(static_cast<std::size_t>(rows) * 9);
+    for (float& x : obs) x = static_cast<float>(rng.uniform(-1, 1));
+    for (bool deterministic : {true, false}) {
+      Rng r1(70 + rows), r2(70 + rows);
+      std::vector<float> batched(static_cast<std::size_t>(rows) * 2), single(batched.size());
+      agent.act_batch(obs.data(), rows, batched.data(), deterministic, r1);
+      for (int i = 0; i < rows; ++i) {
+        agent.act(obs.data() + static_cast<std::size_t>(i) * 9, single.data() + 2 * i,
+                  deterministic, r2);
+      }
+      for (std::size_t i = 0; i < batched.size(); ++i) {
+        EXPECT_NEAR(batched[i], single[i], 2e-6) << "rows " << rows << " entry " << i;
+        EXPECT_LE(std::abs(batched[i]), 1.0f);
+      }
+      EXPECT_EQ(r1.uniform(0, 1), r2.uniform(0, 1)) << "noise streams diverged";
+    }
+  }
+}
+
 TEST(SacConfig, RejectsBadValuesAndParsesHidden) {
   SacConfig c;
   c.gamma = 1.5;

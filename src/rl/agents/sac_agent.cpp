@@ -7,6 +7,7 @@
 #include <ATen/Parallel.h>
 #include <c10/core/InferenceMode.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -96,6 +97,10 @@ struct SacAgent::Impl {
   // Rows: actor [next_obs; obs] (2B), critics [(obs, a); (obs, a_pi)] (2B), targets B or 2B.
   // With a separate actor batch, the obs of rows [B, 2B) (actor and a_pi critic rows) come from it.
   Activations actor_act, critic_act[2], target_act[2], act1;
+  // act_batch: activations for act_rows observations (grown on demand) and its policy noise.
+  Activations act_many;
+  std::int64_t act_rows{0};
+  std::vector<float> act_noise;
   std::int64_t target_rows;
   at::Tensor host_actor_in, host_critic_in, host_target_in, host_reward, host_terminal, host_weight,
       host_actor_weight, host_eps, host_act_eps;
@@ -407,6 +412,44 @@ struct SacAgent::Impl {
       }
     }
   }
+
+  // One actor forward for `rows` observations on the CPU: a = tanh(mean) or
+  // tanh(mean + exp(clamp(log_std)) eps), eps drawn row by row (the order of `rows` act() calls).
+  // The head is a plain loop (std::exp, std::tanh), so actions may differ from act()'s ATen
+  // operators in the last bit; the noise stream is the same.
+  void act_batch(const float* obs, int rows, float* actions, bool deterministic, Rng& rng) {
+    const int A = action_dim;
+    if (rows > act_rows) {
+      act_many = Activations(actor.sizes, rows, device);
+      act_rows = rows;
+    }
+    std::memcpy(act_many.h[0].data_ptr<float>(), obs,
+                sizeof(float) * static_cast<std::size_t>(rows) * obs_dim);
+    if (!deterministic) {
+      act_noise.resize(static_cast<std::size_t>(rows) * A);
+      for (float& e : act_noise) e = static_cast<float>(rng.normal());
+    }
+    forward(actor.nets[0], act_many, rows);
+    const float* out = act_many.h.back().data_ptr<float>();
+    const float lo = static_cast<float>(config.log_std_min);
+    const float hi = static_cast<float>(config.log_std_max);
+    for (int r = 0; r < rows; ++r) {
+      const float* o = out + static_cast<std::size_t>(r) * 2 * A;
+      float* a = actions + static_cast<std::size_t>(r) * A;
+      for (int j = 0; j < A; ++j) {
+        float u = o[j];
+        if (!deterministic) {
+          const float log_std = std::min(std::max(o[A + j], lo), hi);
+          u += std::exp(log_std) * act_noise[static_cast<std::size_t>(r) * A + j];
+        }
+        a[j] = std::tanh(u);
+        if (!std::isfinite(a[j])) {
+          throw NumericalError("policy produced a non-finite action after " +
+                               std::to_string(updates) + " updates");
+        }
+      }
+    }
+  }
 };
 
 SacAgent::SacAgent(int obs_dim, int action_dim, const SacConfig& config, Rng& rng,
@@ -441,6 +484,17 @@ const PerSampleTerms& SacAgent::per_sample() const {
 void SacAgent::act(const float* obs, float* action, bool deterministic, Rng& rng) {
   c10::InferenceMode guard;
   impl_->act(obs, action, deterministic, rng);
+}
+
+void SacAgent::act_batch(const float* obs, int rows, float* actions, bool deterministic, Rng& rng) {
+  SACNAV_DEMAND(rows >= 0);
+  if (rows == 0) return;
+  if (!impl_->on_cpu) {
+    Agent::act_batch(obs, rows, actions, deterministic, rng);
+    return;
+  }
+  c10::InferenceMode guard;
+  impl_->act_batch(obs, rows, actions, deterministic, rng);
 }
 
 void SacAgent::save(std::vector<char>& out) const {

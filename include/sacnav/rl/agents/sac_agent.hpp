@@ -44,6 +44,10 @@ class SacAgent final : public Agent {
   /// Action in [-1, 1]^A for one normalized observation: tanh(mean) if deterministic, else a
   /// sample with noise from `rng`.
   void act(const float* obs, float* action, bool deterministic, Rng& rng) override;
+  /// The same for `rows` observations in one actor forward (on the CPU; elsewhere row by row).
+  /// The noise is drawn in the order of `rows` act() calls; the squashing is a plain loop, so an
+  /// action can differ from act()'s in the last bit.
+  void act_batch(const float* obs, int rows, float* actions, bool deterministic, Rng& rng) override;
 
   /// Serialized state: all networks, Adam moments, step counters, log alpha. load() throws
   /// InputError naming `source` if the data is truncated or from another network shape.
