@@ -477,9 +477,12 @@ class Run {
 
   void begin_episode(int i) {
     EpisodeInFlight& e = p_.episodes[i];
-    e = EpisodeInFlight{};
     e.in_episode = true;
     e.start_rng = collect_->env(i).rng().state();
+    e.actions.clear();  // keeps its capacity: no allocation in the step loop after the first
+    e.ret = 0.0;
+    e.steps = 0;
+    e.alpha = e.entropy = e.critic_loss = e.actor_loss = e.q_mean = RunningMean{};
     collect_->begin_episode(i);
   }
 
