@@ -3,13 +3,81 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <tuple>
 
 #include "rl/agents/sac_agent_testing.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/replay/prioritized_replay.hpp"
+
+// Heap allocations of this test program, counted while g_count_allocations is set: malloc and
+// its relatives are replaced for the whole process (LibTorch's CPU allocator and operator new
+// included) and forward to glibc. Not with sanitizers, which replace them themselves.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SACNAV_COUNT_ALLOCATIONS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define SACNAV_COUNT_ALLOCATIONS 0
+#endif
+#endif
+#if !defined(SACNAV_COUNT_ALLOCATIONS) && defined(__GLIBC__)
+#define SACNAV_COUNT_ALLOCATIONS 1
+#endif
+#if !defined(SACNAV_COUNT_ALLOCATIONS)
+#define SACNAV_COUNT_ALLOCATIONS 0
+#endif
+
+namespace {
+std::atomic<bool> g_count_allocations{false};
+std::atomic<long> g_allocations{0};
+void count_allocation() {
+  if (g_count_allocations.load(std::memory_order_relaxed)) ++g_allocations;
+}
+}  // namespace
+
+#if SACNAV_COUNT_ALLOCATIONS
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* pointer, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+void __libc_free(void* pointer);
+
+void* malloc(std::size_t size) {
+  count_allocation();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  count_allocation();
+  return __libc_calloc(count, size);
+}
+void* realloc(void* pointer, std::size_t size) {
+  count_allocation();
+  return __libc_realloc(pointer, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  count_allocation();
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  count_allocation();
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  count_allocation();
+  *out = __libc_memalign(alignment, size);
+  return *out != nullptr || size == 0 ? 0 : ENOMEM;
+}
+void free(void* pointer) {
+  __libc_free(pointer);
+}
+}
+#endif
 
 namespace sacnav {
 namespace {
@@ -449,45 +517,115 @@ TEST(SacAgent, UpdatesWithoutCriticLayerNormMatchRecordedValues) {
   }
 }
 
-// The CPU passes through LibTorch's sgemm directly (src/rl/nn) give the bits of the ATen
-// operators: losses, per-sample terms and every parameter after a few updates, with and without
+// The fused CPU update (element-wise work as loops, products through nn's BLAS path) against the
+// update written with ATen operators (the CUDA path): losses, per-sample terms and gradients to
+// float rounding; the parameters after five steps to a few Adam steps of 3e-4 (Adam's normalized
+// step turns the rounding of a near-zero gradient into up to one learning rate). With and without
 // critic layer norm, with a separate actor batch and target Q on the batch.
-TEST(SacAgent, BlasPathIsBitIdenticalToAtenOperators) {
+TEST(SacAgent, FusedCpuUpdateMatchesTheAtenUpdate) {
   for (bool layer_norm : {false, true}) {
     SacConfig c = small_config();
     c.hidden = {24, 16};
     c.critic_layer_norm = layer_norm;
     c.target_q_on_batch = true;
-    std::vector<std::vector<float>> result[2];
-    std::vector<double> stats[2];
+    c.actor_uses_weights = true;
+    std::vector<double> scalars[2];
+    std::vector<std::vector<float>> terms[2], params[2];
+    SacAgentTesting::Gradients grads[2];
     for (int path = 0; path < 2; ++path) {
       SacAgentTesting::use_blas_path(path == 1);
       Rng rng(50);
       SacAgent agent(7, 3, c, rng);
+      const Batch first = random_batch(8, 7, 3, rng), first_actor = random_batch(8, 7, 3, rng);
+      Rng noise(51);
+      grads[path] = SacAgentTesting::gradients(agent, first, first_actor, noise);
       for (int u = 0; u < 5; ++u) {
         const Batch b = random_batch(8, 7, 3, rng);
         const Batch actor_batch = random_batch(8, 7, 3, rng);
         const UpdateStats s = u % 2 == 0 ? agent.update(b, rng) : agent.update(b, actor_batch, rng);
-        stats[path].insert(stats[path].end(), {s.critic_loss, s.actor_loss, s.alpha, s.q_mean});
+        scalars[path].insert(scalars[path].end(), {s.critic_loss, s.actor_loss, s.alpha_loss,
+                                                   s.alpha, s.entropy, s.q_mean});
         const PerSampleTerms& t = agent.per_sample();
-        for (const auto* v : {&t.td_q1, &t.td_q2, &t.target, &t.td_target, &t.actor_term})
-          result[path].push_back(*v);
+        for (const auto* v :
+             {&t.td_q1, &t.td_q2, &t.target, &t.td_target, &t.actor_term, &t.log_prob}) {
+          terms[path].push_back(*v);
+        }
       }
       for (auto net : {SacAgentTesting::Net::kActor, SacAgentTesting::Net::kCritic,
                        SacAgentTesting::Net::kTarget}) {
-        result[path].push_back(SacAgentTesting::parameters(agent, net));
+        params[path].push_back(SacAgentTesting::parameters(agent, net));
       }
-      float obs[7] = {0.1f, -0.2f, 0.3f, 0.5f, -0.7f, 0.0f, 0.9f}, action[3];
-      agent.act(obs, action, true, rng);
-      result[path].push_back(std::vector<float>(action, action + 3));
     }
     SacAgentTesting::use_blas_path(true);
-    EXPECT_EQ(stats[0], stats[1]) << "layer_norm " << layer_norm;
-    ASSERT_EQ(result[0].size(), result[1].size());
-    for (std::size_t i = 0; i < result[0].size(); ++i) {
-      EXPECT_EQ(result[0][i], result[1][i]) << "array " << i << ", layer_norm " << layer_norm;
+    const std::string where = layer_norm ? "with layer norm" : "plain";
+    EXPECT_NEAR(grads[0].critic_loss, grads[1].critic_loss, 1e-5 * (1 + grads[0].critic_loss));
+    EXPECT_NEAR(grads[0].actor_loss, grads[1].actor_loss,
+                1e-5 * (1 + std::abs(grads[0].actor_loss)));
+    for (auto member : {&SacAgentTesting::Gradients::critic, &SacAgentTesting::Gradients::actor}) {
+      const auto& g0 = grads[0].*member;
+      const auto& g1 = grads[1].*member;
+      ASSERT_EQ(g0.size(), g1.size());
+      float scale = 0.0f;
+      for (float g : g0) scale = std::max(scale, std::abs(g));
+      for (std::size_t i = 0; i < g0.size(); ++i) {
+        EXPECT_NEAR(g0[i], g1[i], 1e-5f * scale + 1e-7f) << where << ", gradient " << i;
+      }
+    }
+    ASSERT_EQ(scalars[0].size(), scalars[1].size());
+    for (std::size_t i = 0; i < scalars[0].size(); ++i) {
+      EXPECT_NEAR(scalars[0][i], scalars[1][i], 1e-4 * (1 + std::abs(scalars[0][i])))
+          << where << ", scalar " << i;
+    }
+    for (std::size_t a = 0; a < terms[0].size(); ++a) {
+      for (std::size_t i = 0; i < terms[0][a].size(); ++i) {
+        EXPECT_NEAR(terms[0][a][i], terms[1][a][i], 1e-4 * (1 + std::abs(terms[0][a][i])))
+            << where << ", term array " << a << " row " << i;
+      }
+    }
+    for (std::size_t a = 0; a < params[0].size(); ++a) {
+      for (std::size_t i = 0; i < params[0][a].size(); ++i) {
+        EXPECT_NEAR(params[0][a][i], params[1][a][i], 2e-3) << where << ", net " << a << " " << i;
+      }
     }
   }
+}
+
+// The CPU update allocates nothing once the agent exists (small nets, where an allocation per
+// operator was a visible share of the update): every buffer is made in the constructor.
+TEST(SacAgent, CpuUpdateAllocatesNothing) {
+  if (!SACNAV_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting needs glibc, no sanitizer";
+  for (bool target_q : {false, true}) {
+    SacConfig c = small_config();
+    c.hidden = {64, 64};
+    c.batch_size = 32;
+    c.target_q_on_batch = target_q;
+    Rng rng(80);
+    SacAgent agent(12, 2, c, rng);
+    const Batch b = random_batch(32, 12, 2, rng), actor_batch = random_batch(32, 12, 2, rng);
+    agent.update(b, rng);
+    agent.update(b, actor_batch, rng);
+    g_allocations = 0;
+    g_count_allocations = true;
+    for (int u = 0; u < 3; ++u) {
+      agent.update(b, rng);
+      agent.update(b, actor_batch, rng);
+    }
+    g_count_allocations = false;
+    EXPECT_EQ(g_allocations.load(), 0)
+        << "allocations in 6 updates, target_q_on_batch " << target_q;
+  }
+  // The counter counts: the ATen update allocates its temporaries.
+  SacAgentTesting::use_blas_path(false);
+  Rng rng(81);
+  SacAgent agent(12, 2, small_config(), rng);
+  const Batch b = random_batch(8, 12, 2, rng);
+  agent.update(b, rng);
+  g_allocations = 0;
+  g_count_allocations = true;
+  agent.update(b, rng);
+  g_count_allocations = false;
+  SacAgentTesting::use_blas_path(true);
+  EXPECT_GT(g_allocations.load(), 50);
 }
 
 TEST(SacAgent, TargetsMoveByPolyakAverage) {

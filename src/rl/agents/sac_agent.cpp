@@ -106,6 +106,9 @@ struct SacAgent::Impl {
       host_actor_weight, host_eps, host_act_eps;
   at::Tensor reward, terminal, weight, actor_weight, eps, act_eps;
   at::Tensor action_grad;  // dL/da for the actor rows, [B, A]
+  // The fused CPU update's per-row values: actions, standard deviations, log-probabilities of
+  // the 2B actor rows, and the targets y.
+  std::vector<float> head_action, head_std, head_log_prob, head_target;
   double log_alpha;
   double alpha_m{0.0}, alpha_v{0.0};
   std::int64_t alpha_step{0};
@@ -146,9 +149,13 @@ struct SacAgent::Impl {
       target_act[k] = Activations(target.sizes, target_rows, device, c.critic_layer_norm);
     }
     const auto host = at::TensorOptions().dtype(at::kFloat);
-    host_actor_in = at::zeros({2 * b, od}, host);
-    host_critic_in = at::zeros({2 * b, od + ad}, host);
-    host_target_in = at::zeros({target_rows, od + ad}, host);
+    // On the CPU the batch is staged straight into the networks' inputs; the twin critics (and
+    // the twin targets) read one shared input tensor.
+    host_actor_in = on_cpu ? actor_act.h[0] : at::zeros({2 * b, od}, host);
+    host_critic_in = on_cpu ? critic_act[0].h[0] : at::zeros({2 * b, od + ad}, host);
+    host_target_in = on_cpu ? target_act[0].h[0] : at::zeros({target_rows, od + ad}, host);
+    critic_act[1].h[0] = critic_act[0].h[0];
+    target_act[1].h[0] = target_act[0].h[0];
     host_reward = at::zeros({b}, host);
     host_terminal = at::zeros({b}, host);
     host_weight = at::zeros({b}, host);
@@ -172,6 +179,10 @@ struct SacAgent::Impl {
                     &terms.log_prob}) {
       v->assign(static_cast<std::size_t>(b), 0.0f);
     }
+    head_action.assign(static_cast<std::size_t>(2 * b * ad), 0.0f);
+    head_std.assign(head_action.size(), 0.0f);
+    head_log_prob.assign(static_cast<std::size_t>(2 * b), 0.0f);
+    head_target.assign(static_cast<std::size_t>(b), 0.0f);
   }
 
   // Copies the host staging tensor into the device input (no-op on CPU, where they are the same).
@@ -207,11 +218,7 @@ struct SacAgent::Impl {
     std::memcpy(host_terminal.data_ptr<float>(), bt.terminal.data(), sizeof(float) * B);
     std::memcpy(host_weight.data_ptr<float>(), bt.weight.data(), sizeof(float) * B);
     std::memcpy(host_actor_weight.data_ptr<float>(), ab.weight.data(), sizeof(float) * B);
-    if (on_cpu) {
-      actor_act.h[0].copy_(host_actor_in);
-      critic_act[0].h[0].copy_(host_critic_in);
-      target_act[0].h[0].copy_(host_target_in);
-    } else {
+    if (!on_cpu) {
       actor_act.h[0].copy_(host_actor_in);
       critic_act[0].h[0].copy_(host_critic_in);
       target_act[0].h[0].copy_(host_target_in);
@@ -225,6 +232,198 @@ struct SacAgent::Impl {
   UpdateStats update(const Batch& bt, const Batch& ab, Rng& rng, bool step = true) {
     SACNAV_DEMAND(bt.size == batch && bt.obs_dim == obs_dim && bt.action_dim == action_dim);
     SACNAV_DEMAND(ab.size == batch && ab.obs_dim == obs_dim && ab.action_dim == action_dim);
+    if (nn::blas_path_available(actor.param)) return update_fused(bt, ab, rng, step);
+    return update_aten(bt, ab, rng, step);
+  }
+
+  // Checks, steps (critics, actor, temperature, Polyak targets) and the update counter: shared by
+  // both updates. s = {critic loss, actor loss, alpha signal, mean log pi, mean Q, gradient check}.
+  UpdateStats finish(const double* s, double alpha, bool step) {
+    for (int i = 0; i < 6; ++i) {
+      if (!std::isfinite(s[i])) {
+        throw NumericalError("SAC update " + std::to_string(updates + 1) +
+                             ": non-finite loss or gradient (critic loss " + std::to_string(s[0]) +
+                             ", actor loss " + std::to_string(s[1]) + ")");
+      }
+    }
+    UpdateStats stats;
+    stats.critic_loss = s[0];
+    stats.actor_loss = s[1];
+    stats.alpha_loss = -log_alpha * s[2];
+    stats.alpha = alpha;
+    stats.entropy = -s[3];
+    stats.q_mean = s[4];
+    phase_end(6);
+    if (!step) return stats;
+    critic.adam(config.critic_lr, config.adam_eps, &target, config.tau);
+    actor.adam(config.actor_lr, config.adam_eps);
+    if (config.auto_alpha) {
+      const double g = -s[2];
+      ++alpha_step;
+      alpha_m = 0.9 * alpha_m + 0.1 * g;
+      alpha_v = 0.999 * alpha_v + 0.001 * g * g;
+      const double bc1 = 1.0 - std::pow(0.9, static_cast<double>(alpha_step));
+      const double bc2 = 1.0 - std::pow(0.999, static_cast<double>(alpha_step));
+      log_alpha -= config.alpha_lr / bc1 * alpha_m / (std::sqrt(alpha_v / bc2) + config.adam_eps);
+    }
+    ++updates;
+    phase_end(7);
+    return stats;
+  }
+
+  // The update on the CPU with the element-wise work as loops over the rows (no operator
+  // dispatch, no temporaries); the matrix products through nn's BLAS path. Same equations as
+  // update_aten(), in float as there; sums of the reported losses in double.
+  //   actor head, rows r of [s'; s~]:  sigma = exp(clamp(l, lo, hi)), u = mu + sigma eps,
+  //     a = tanh(u), log pi = sum_j (-eps_j^2 / 2 - log sigma_j - log(1 - a_j^2)) - A log(2 pi) / 2
+  //     with log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2u))
+  //   y = r + gamma (1 - d) (min_k Q'_k(s', a') - alpha log pi(a' | s'))
+  //   L_Q = mean_b w_b (delta_1^2 + delta_2^2) / 2,  delta_k = Q_k(s, a) - y
+  //   L_pi = mean_b w~_b (alpha log pi(a_pi | s~) - min_k Q_k(s~, a_pi))
+  //   dL_Q / dQ_k = w_b delta_k / B;  dL_pi / dQ_k = -w~_b / B on the smaller critic, 0 on the
+  //   other dL_pi / du = g_a (1 - a^2) + 2 c a,  dL_pi / dl = (dL_pi / du sigma eps - c) [lo <= l
+  //   <= hi]
+  //     with g_a = dL_pi / da through the critics and c = w~_b alpha / B
+  UpdateStats update_fused(const Batch& bt, const Batch& ab, Rng& rng, bool step) {
+    const int B = batch, A = action_dim, O = obs_dim, T = static_cast<int>(target_rows);
+    const int in = O + A;
+    const double alpha_used = std::exp(log_alpha);
+    const float alpha = static_cast<float>(alpha_used);
+    const float lo = static_cast<float>(config.log_std_min);
+    const float hi = static_cast<float>(config.log_std_max);
+    const float gamma = static_cast<float>(config.gamma);
+    const float log2 = static_cast<float>(std::log(2.0));
+    const float log_norm = static_cast<float>(0.5 * std::log(kTwoPiConst) * A);
+    const float inv_b = static_cast<float>(1.0 / B);
+
+    // Inputs and policy noise.
+    phase_begin();
+    stage_batch(bt, ab);
+    float* e = host_eps.data_ptr<float>();
+    for (std::int64_t i = 0; i < 2 * static_cast<std::int64_t>(B) * A; ++i) {
+      e[i] = static_cast<float>(rng.normal());
+    }
+    phase_end(0);
+
+    // Actor forward over [s'; s~] and the head; a' goes into the target input, a_pi into the
+    // critic input (rows [B, 2B)).
+    forward(actor.nets[0], actor_act, 2 * B);
+    const float* out = actor_act.h.back().data_ptr<float>();
+    float* target_in = target_act[0].h[0].data_ptr<float>();
+    float* critic_in = critic_act[0].h[0].data_ptr<float>();
+    for (int r = 0; r < 2 * B; ++r) {
+      const float* o = out + static_cast<std::size_t>(r) * 2 * A;
+      float* dst = r < B ? target_in + static_cast<std::size_t>(r) * in + O
+                         : critic_in + static_cast<std::size_t>(r) * in + O;
+      float log_prob = 0.0f;
+      for (int j = 0; j < A; ++j) {
+        const std::size_t k = static_cast<std::size_t>(r) * A + j;
+        const float log_std = std::min(std::max(o[A + j], lo), hi);
+        const float sd = std::exp(log_std);
+        const float u = o[j] + sd * e[k];
+        const float a = std::tanh(u);
+        const float x = -2.0f * u;  // softplus(x) = max(x, 0) + log1p(exp(-|x|))
+        const float softplus = std::max(x, 0.0f) + std::log1p(std::exp(-std::abs(x)));
+        log_prob += -0.5f * e[k] * e[k] - log_std - 2.0f * (log2 - u - softplus);
+        head_action[k] = a;
+        head_std[k] = sd;
+        dst[j] = a;
+      }
+      head_log_prob[static_cast<std::size_t>(r)] = log_prob - log_norm;
+    }
+    phase_end(1);
+
+    // Targets y from both target critics at (s', a').
+    forward(target.nets[0], target_act[0], T);
+    forward(target.nets[1], target_act[1], T);
+    const float* qt0 = target_act[0].h.back().data_ptr<float>();
+    const float* qt1 = target_act[1].h.back().data_ptr<float>();
+    const float* reward_in = host_reward.data_ptr<float>();
+    const float* terminal_in = host_terminal.data_ptr<float>();
+    for (int i = 0; i < B; ++i) {
+      head_target[i] = reward_in[i] + gamma * (1.0f - terminal_in[i]) *
+                                          (std::min(qt0[i], qt1[i]) - alpha * head_log_prob[i]);
+    }
+    phase_end(2);
+
+    // Critics over [(s, a); (s~, a_pi)]; losses, per-sample terms and the upstream gradients.
+    forward(critic.nets[0], critic_act[0], 2 * B);
+    forward(critic.nets[1], critic_act[1], 2 * B);
+    const float* q0 = critic_act[0].h.back().data_ptr<float>();
+    const float* q1 = critic_act[1].h.back().data_ptr<float>();
+    float* d0 = critic_act[0].d.back().data_ptr<float>();
+    float* d1 = critic_act[1].d.back().data_ptr<float>();
+    const float* w = host_weight.data_ptr<float>();
+    const float* w_actor = host_actor_weight.data_ptr<float>();
+    double critic_loss = 0.0, actor_loss = 0.0, alpha_signal = 0.0, log_prob_sum = 0.0, q_sum = 0.0;
+    for (int i = 0; i < B; ++i) {
+      const float y = head_target[i];
+      const float td0 = q0[i] - y, td1 = q1[i] - y;
+      critic_loss += static_cast<double>(w[i]) * (td0 * td0 + td1 * td1);
+      q_sum += std::min(q0[i], q1[i]);
+      d0[i] = w[i] * td0 * inv_b;
+      d1[i] = w[i] * td1 * inv_b;
+      const float qp0 = q0[B + i], qp1 = q1[B + i];
+      const float log_prob = head_log_prob[static_cast<std::size_t>(B + i)];
+      const float aw = config.actor_uses_weights ? w_actor[i] : 1.0f;
+      const float actor_term = alpha * log_prob - std::min(qp0, qp1);
+      actor_loss += static_cast<double>(aw) * actor_term;
+      alpha_signal += static_cast<double>(aw) * (log_prob + target_entropy);
+      log_prob_sum += log_prob;
+      d0[B + i] = qp0 <= qp1 ? -aw * inv_b : 0.0f;
+      d1[B + i] = qp0 <= qp1 ? 0.0f : -aw * inv_b;
+      terms.td_q1[i] = td0;
+      terms.td_q2[i] = td1;
+      terms.target[i] = y;
+      terms.td_target[i] = T > B ? std::min(qt0[B + i], qt1[B + i]) - y : 0.0f;
+      terms.actor_term[i] = actor_term;
+      terms.log_prob[i] = log_prob;
+    }
+    phase_end(3);
+
+    // Critic backward (weight gradients from the critic rows), dL_pi/da = sum_k dz_k W_k,a^T.
+    const int hidden = critic.sizes[1];
+    float* action_grad_out = action_grad.data_ptr<float>();
+    for (int k = 0; k < 2; ++k) {
+      backward(critic.nets[k], critic_act[k], 0, B, 0, 2 * B);
+      nn::gemm_rows_times_transposed(
+          critic_act[k].d[1].data_ptr<float>() + static_cast<std::size_t>(B) * hidden,
+          critic.nets[k][0].w.data_ptr<float>() + static_cast<std::size_t>(O) * hidden, B, hidden,
+          A, k == 0 ? 0.0f : 1.0f, action_grad_out);
+    }
+    phase_end(4);
+
+    // Actor head gradients (rows [B, 2B)) and actor backward.
+    float* d_out = actor_act.d.back().data_ptr<float>();
+    for (int i = 0; i < B; ++i) {
+      const int r = B + i;
+      const float coef = (config.actor_uses_weights ? w_actor[i] : 1.0f) * alpha * inv_b;
+      const float* o = out + static_cast<std::size_t>(r) * 2 * A;
+      float* d = d_out + static_cast<std::size_t>(r) * 2 * A;
+      for (int j = 0; j < A; ++j) {
+        const std::size_t k = static_cast<std::size_t>(r) * A + j;
+        const float a = head_action[k];
+        const float grad_u =
+            action_grad_out[static_cast<std::size_t>(i) * A + j] * (1.0f - a * a) + coef * 2.0f * a;
+        const bool inside = o[A + j] >= lo && o[A + j] <= hi;
+        d[j] = grad_u;
+        d[A + j] = inside ? grad_u * head_std[k] * e[k] - coef : 0.0f;
+      }
+    }
+    backward(actor.nets[0], actor_act, B, 2 * B, B, 2 * B);
+    phase_end(5);
+
+    // Scalars; refuse to step on non-finite losses or gradients.
+    const bool finite_gradients = nn::all_finite(critic.grad) && nn::all_finite(actor.grad);
+    const double s[6] = {
+        0.5 * critic_loss / B, actor_loss / B, alpha_signal / B,
+        log_prob_sum / B,      q_sum / B,      finite_gradients ? 0.0 : std::nan("")};
+    const UpdateStats stats = finish(s, alpha_used, step);
+    phase_end(8);
+    return stats;
+  }
+
+  UpdateStats update_aten(const Batch& bt, const Batch& ab, Rng& rng, bool step) {
     const std::int64_t B = batch, A = action_dim, O = obs_dim;
     const double alpha = std::exp(log_alpha);
     const double lo = config.log_std_min, hi = config.log_std_max;
@@ -259,7 +458,6 @@ struct SacAgent::Impl {
 
     // Targets: min of the target critics at (s', a') minus the entropy term.
     target_act[0].h[0].narrow(0, 0, B).narrow(1, O, A).copy_(a_next);
-    target_act[1].h[0].copy_(target_act[0].h[0]);
     forward(target.nets[0], target_act[0], target_rows);
     forward(target.nets[1], target_act[1], target_rows);
     const at::Tensor qt0 = target_act[0].h.back().view({target_rows});
@@ -271,7 +469,6 @@ struct SacAgent::Impl {
 
     // Critics over [(s, a); (s, a_pi)].
     critic_act[0].h[0].narrow(0, B, B).narrow(1, O, A).copy_(a_pi);
-    critic_act[1].h[0].copy_(critic_act[0].h[0]);
     forward(critic.nets[0], critic_act[0], 2 * B);
     forward(critic.nets[1], critic_act[1], 2 * B);
     const at::Tensor q0 = critic_act[0].h.back().view({2 * B});
@@ -332,39 +529,8 @@ struct SacAgent::Impl {
                    at::minimum(q0.narrow(0, 0, B), q1.narrow(0, 0, B)).mean(),
                    critic.grad.sum() + actor.grad.sum()})
             .to(at::kCPU, at::kDouble);
-    const double* s = scalars.data_ptr<double>();
-    for (int i = 0; i < 6; ++i) {
-      if (!std::isfinite(s[i])) {
-        throw NumericalError("SAC update " + std::to_string(updates + 1) +
-                             ": non-finite loss or gradient (critic loss " + std::to_string(s[0]) +
-                             ", actor loss " + std::to_string(s[1]) + ")");
-      }
-    }
-
-    UpdateStats stats;
-    stats.critic_loss = s[0];
-    stats.actor_loss = s[1];
-    stats.alpha_loss = -log_alpha * s[2];
-    stats.alpha = alpha;
-    stats.entropy = -s[3];
-    stats.q_mean = s[4];
-    phase_end(6);
+    const UpdateStats stats = finish(scalars.data_ptr<double>(), alpha, step);
     if (!step) return stats;
-
-    // Steps: critics, actor, temperature (Adam on log alpha), then Polyak targets.
-    critic.adam(config.critic_lr, config.adam_eps, &target, config.tau);
-    actor.adam(config.actor_lr, config.adam_eps);
-    if (config.auto_alpha) {
-      const double g = -s[2];
-      ++alpha_step;
-      alpha_m = 0.9 * alpha_m + 0.1 * g;
-      alpha_v = 0.999 * alpha_v + 0.001 * g * g;
-      const double bc1 = 1.0 - std::pow(0.9, static_cast<double>(alpha_step));
-      const double bc2 = 1.0 - std::pow(0.999, static_cast<double>(alpha_step));
-      log_alpha -= config.alpha_lr / bc1 * alpha_m / (std::sqrt(alpha_v / bc2) + config.adam_eps);
-    }
-    ++updates;
-    phase_end(7);
 
     // Per-sample terms for prioritized replay.
     at::Tensor td_target;

@@ -6,6 +6,7 @@
 #include <immintrin.h>
 #endif
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -284,6 +285,24 @@ bool blas_path_available(const at::Tensor& t) {
   return g_blas_path && t.is_cpu() && blas_sgemm() != nullptr;
 }
 
+void gemm_rows_times_transposed(const float* d, const float* w, int rows, int k, int n, float beta,
+                                float* c) {
+  // Column-major: c^T[n, rows] = w[n, k] d^T[k, rows]; w row-major [n][k] is column-major w^T.
+  gemm('t', 'n', n, rows, k, w, k, d, k, beta, c, n);
+}
+
+bool all_finite(const at::Tensor& t) {
+  const float* x = t.data_ptr<float>();
+  const std::int64_t n = t.numel();
+  std::uint32_t bad = 0;
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::uint32_t bits;
+    std::memcpy(&bits, x + i, sizeof(bits));
+    bad |= static_cast<std::uint32_t>((bits & 0x7f800000u) == 0x7f800000u);  // inf or NaN
+  }
+  return bad == 0;
+}
+
 void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
   const int layers = static_cast<int>(net.size());
   const int n = static_cast<int>(rows);
@@ -363,8 +382,12 @@ void backward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t
     // gW = x^T dz over rows [w0, w1) (column-major: gW^T = dz^T x); gb = column sums of dz.
     gemm('n', 't', layer.out, layer.in, static_cast<int>(w1 - w0), dz + w0 * layer.out, layer.out,
          rows_of(act.h[l], w0), layer.in, 0.0f, layer.gw.data_ptr<float>(), layer.out);
-    at::Tensor gb = layer.gb;
-    at::sum_out(gb, act.d[l + 1].narrow(0, w0, w1 - w0), {0});
+    float* gb = layer.gb.data_ptr<float>();
+    std::fill(gb, gb + layer.out, 0.0f);
+    for (std::int64_t r = w0; r < w1; ++r) {
+      const float* row = dz + r * layer.out;
+      for (int j = 0; j < layer.out; ++j) gb[j] += row[j];
+    }
     if (l > 0) {
       // dh = dz W^T over rows [in0, in1), then the ReLU mask of h[l].
       float* dh = rows_of(act.d[l], in0);

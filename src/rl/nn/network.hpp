@@ -90,11 +90,18 @@ void backward(const std::vector<Layer>& net, Activations& act, std::int64_t w0, 
 
 /// The two implementations forward() and backward() choose between. On the CPU the BLAS path
 /// calls LibTorch's own sgemm on the buffers directly (the same calls at::addmm_out / at::mm_out
-/// make, so bit-identical results) with the bias rows and ReLU masks as plain loops: no operator
-/// dispatch or tensor views per layer. The ATen path runs anywhere (CUDA).
+/// make, so the same products) with the bias rows, ReLU masks and bias-gradient sums as plain
+/// loops: no operator dispatch, tensor views or allocation per layer (the bias-gradient sums add
+/// the rows in order, so they can differ from at::sum's in the last bit). The ATen path runs
+/// anywhere (CUDA).
 bool blas_path_available(const at::Tensor& t);
 /// Tests only: false makes every CPU pass take the ATen path (default true).
 void set_blas_path(bool enabled);
+/// BLAS path: c[rows][n] = d[rows][k] w[n][k]^T + beta c (row-major float buffers).
+void gemm_rows_times_transposed(const float* d, const float* w, int rows, int k, int n, float beta,
+                                float* c);
+/// True if every element of a float CPU tensor is finite.
+bool all_finite(const at::Tensor& t);
 void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t rows);
 void forward_aten(const std::vector<Layer>& net, Activations& act, std::int64_t rows);
 void backward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t w0,
