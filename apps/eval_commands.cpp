@@ -91,6 +91,7 @@ void print_summary(const EvalResult& r) {
   row("episodes", std::to_string(f.episodes), std::to_string(s.episodes));
   row("success rate", rate(f.success), rate(s.success));
   row("collision rate", rate(f.collision), rate(s.collision));
+  row("  with a moving obstacle", rate(f.collision_moving), rate(s.collision_moving));
   row("timeout rate", rate(f.timeout), rate(s.timeout));
   row("path steps", interval(f.path_steps, 1), interval(s.path_steps, 1));
   row("path length (m)", interval(f.path_length, 3), interval(s.path_length, 3));
@@ -147,13 +148,14 @@ void print_worlds_summary(const WorldsResult& r) {
     std::snprintf(text, sizeof text, "%.3f [%.3f,%.3f]", m.mean, m.ci_low, m.ci_high);
     return std::string(text);
   };
-  std::printf("%-16s %6s %8s  %-17s %-17s %-17s %-20s %-20s\n", "family", "worlds", "episodes",
-              "success", "collision", "timeout", "SPL", "BARN score");
+  std::printf("%-16s %6s %8s  %-17s %-17s %-17s %-17s %-20s %-20s\n", "family", "worlds",
+              "episodes", "success", "collision", "coll. moving", "timeout", "SPL", "BARN score");
   auto row = [&](const WorldGroupSummary& g) {
-    std::printf("%-16s %6d %8d  %-17s %-17s %-17s %-20s %-20s\n", g.name.c_str(), g.worlds,
+    std::printf("%-16s %6d %8d  %-17s %-17s %-17s %-17s %-20s %-20s\n", g.name.c_str(), g.worlds,
                 g.all.episodes, short_rate(g.all.success).c_str(),
-                short_rate(g.all.collision).c_str(), short_rate(g.all.timeout).c_str(),
-                short_mean(g.all.spl).c_str(), short_mean(g.all.barn_score).c_str());
+                short_rate(g.all.collision).c_str(), short_rate(g.all.collision_moving).c_str(),
+                short_rate(g.all.timeout).c_str(), short_mean(g.all.spl).c_str(),
+                short_mean(g.all.barn_score).c_str());
   };
   for (const WorldGroupSummary& g : r.families) row(g);
   row(r.aggregate);
