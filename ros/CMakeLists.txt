@@ -159,6 +159,23 @@ if(SACNAV_BUILD_TESTS)
                    --sim $<TARGET_FILE:sacnav_sim> --planner-node $<TARGET_FILE:sacnav_planner>
                    --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_moving)
   set_tests_properties(ros_e2e_moving PROPERTIES TIMEOUT 150 LABELS ros RUN_SERIAL TRUE)
+  # The generalist policy (models/generalist.sacnav, its lidar block in config/generalist.yaml)
+  # on a held-out generated world: to the goal, then along the world's global plan on the plan
+  # topic. The policy file is required: a missing one fails the test, it is not skipped.
+  if(_sacnav_policy_target)
+    add_test(NAME ros_e2e_generalist
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/ros/e2e_generalist_test.py
+                     --sim $<TARGET_FILE:sacnav_sim> --planner-node $<TARGET_FILE:sacnav_planner>
+                     --policy ${PROJECT_SOURCE_DIR}/models/generalist.sacnav
+                     --config ${CMAKE_CURRENT_SOURCE_DIR}/config/generalist.yaml
+                     --scenario ${PROJECT_SOURCE_DIR}/scenarios/test/clutter-901030.yaml
+                     --plan-tool $<TARGET_FILE:ros_global_plan>
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generalist)
+    set_tests_properties(ros_e2e_generalist PROPERTIES TIMEOUT 150 LABELS ros RUN_SERIAL TRUE)
+  else()
+    message(STATUS "sacnav: ros_e2e_generalist not registered: the planner node has no policy "
+                   "loader")
+  endif()
   add_test(NAME ros_launch_files
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/ros/launch_files_test.py
                    --ros-dir ${CMAKE_CURRENT_SOURCE_DIR} --planner-node $<TARGET_FILE:sacnav_planner>

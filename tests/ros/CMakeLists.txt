@@ -15,3 +15,9 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/include/sacnav/planners/planner_factory.hpp)
   target_compile_definitions(ros_no_allocation_test PRIVATE SACNAV_TEST_PLANNERS=1)
 endif()
+
+# The global plan of a scenario as a nav_msgs/Path in YAML (the exact shortest path of
+# `sacnav eval --global-plan shortest`), published on the planner's plan topic by
+# tests/ros/e2e_generalist_test.py. ROS-free.
+add_executable(ros_global_plan global_plan_tool.cpp)
+target_link_libraries(ros_global_plan PRIVATE sacnav::core sacnav_warnings)

@@ -17,6 +17,9 @@ CASES = [
     ("planner.launch", ["policy:=/tmp/policy.sacnav"]),
     ("planner.launch", ["planner:=dwa", "config:=%(config)s/turtlebot3_burger.yaml"]),
     ("demo.launch", ["scenario:=/tmp/scene.yaml", "planner:=dwa", "record:=true", "rviz:=true"]),
+    ("planner.launch", ["policy:=/tmp/policy.sacnav", "config:=%(config)s/generalist.yaml"]),
+    ("demo.launch", ["scenario:=/tmp/scene.yaml", "policy:=/tmp/policy.sacnav",
+                     "config:=%(config)s/generalist.yaml"]),
 ]
 
 

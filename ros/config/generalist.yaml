@@ -1,0 +1,17 @@
+# sacnav_planner with the generalist policy (models/generalist.sacnav, docs/ROS.md "The generalist
+# planner on ROS"):
+#   roslaunch sacnav_ros planner.launch policy:=$PWD/models/generalist.sacnav \
+#     config:=$(rospack find sacnav_ros)/config/generalist.yaml
+# The policy file records its sensor (the generalist observation preset: 108 rays over 360 deg,
+# reduced to 36 sectors by minimum inside the policy, 3 stacked scans, the previous command); the
+# node refuses to start unless lidar/* below match it (it names the parameter). The node turns any
+# laser (e.g. 360 beams, 1 deg apart) into those 108 readings, each the minimum of the laser's beams
+# within half a ray spacing (1.67 deg) of the ray: sector_half_width_deg 0 keeps that default.
+lidar:
+  beams: 108
+  angle_min_deg: -180.0
+  angle_max_deg: 176.66666666666669  # -180 + 107 * 360 / 108
+  range_max: 3.5
+# Sub-goal distance along a global plan on the plan topic (nav_msgs/Path), as in
+# `sacnav eval --global-plan shortest`.
+plan_lookahead: 1.0
