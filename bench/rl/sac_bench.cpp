@@ -48,6 +48,24 @@ BENCHMARK(BM_SacUpdate)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The generalist's update with sac.critic_layer_norm (Linear -> LayerNorm -> ReLU critics).
+void BM_SacUpdateCriticLayerNorm(benchmark::State& state) {
+  sacnav::set_learner_threads(1);
+  sacnav::SacConfig config = config_of(state);
+  config.critic_layer_norm = true;
+  const int obs_dim = static_cast<int>(state.range(3));
+  sacnav::Rng rng(1);
+  sacnav::SacAgent agent(obs_dim, 2, config, rng);
+  const sacnav::Batch batch = fixed_batch(config.batch_size, obs_dim, 2, rng);
+  agent.update(batch, rng);
+  for (auto _ : state) benchmark::DoNotOptimize(agent.update(batch, rng));
+}
+BENCHMARK(BM_SacUpdateCriticLayerNorm)
+    ->Args({256, 2, 128, 113})
+    ->Args({64, 2, 256, 12})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // The same update with its phases timed (microseconds per update in the counters).
 void BM_SacUpdatePhases(benchmark::State& state) {
   sacnav::set_learner_threads(1);

@@ -591,14 +591,16 @@ TEST(SacAgent, FusedCpuUpdateMatchesTheAtenUpdate) {
 }
 
 // The CPU update allocates nothing once the agent exists (small nets, where an allocation per
-// operator was a visible share of the update): every buffer is made in the constructor.
+// operator was a visible share of the update): every buffer is made in the constructor. Plain
+// critics, target Q on the batch, and critic layer norm.
 TEST(SacAgent, CpuUpdateAllocatesNothing) {
   if (!SACNAV_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting needs glibc, no sanitizer";
-  for (bool target_q : {false, true}) {
+  for (auto [target_q, layer_norm] : {std::pair{false, false}, {true, false}, {false, true}}) {
     SacConfig c = small_config();
     c.hidden = {64, 64};
     c.batch_size = 32;
     c.target_q_on_batch = target_q;
+    c.critic_layer_norm = layer_norm;
     Rng rng(80);
     SacAgent agent(12, 2, c, rng);
     const Batch b = random_batch(32, 12, 2, rng), actor_batch = random_batch(32, 12, 2, rng);
@@ -611,8 +613,8 @@ TEST(SacAgent, CpuUpdateAllocatesNothing) {
       agent.update(b, actor_batch, rng);
     }
     g_count_allocations = false;
-    EXPECT_EQ(g_allocations.load(), 0)
-        << "allocations in 6 updates, target_q_on_batch " << target_q;
+    EXPECT_EQ(g_allocations.load(), 0) << "allocations in 6 updates, target_q_on_batch " << target_q
+                                       << ", critic_layer_norm " << layer_norm;
   }
   // The counter counts: the ATen update allocates its temporaries.
   SacAgentTesting::use_blas_path(false);

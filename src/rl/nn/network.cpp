@@ -303,30 +303,108 @@ bool all_finite(const at::Tensor& t) {
   return bad == 0;
 }
 
+namespace {
+
+// Sums over a row in 8 independent float lanes (vectorizable, no dependent chain), reduced in a
+// fixed pairwise order: the same result for the same row everywhere.
+template <typename Term>
+float lane_sum(int n, Term term) {
+  float lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int j = 0;
+  for (; j + 8 <= n; j += 8) {
+    for (int k = 0; k < 8; ++k) lane[k] += term(j + k);
+  }
+  for (int k = 0; j < n; ++j, ++k) lane[k] += term(j);
+  return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
+}
+
+}  // namespace
+
 void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
   const int layers = static_cast<int>(net.size());
   const int n = static_cast<int>(rows);
   for (int l = 0; l < layers; ++l) {
     const Layer& layer = net[l];
-    if (layer.normalized()) {
-      layer_norm_forward(layer, act, l, rows);
-    } else {
-      // out = bias (each row), then out += x W: row-major x W is column-major W^T x^T.
-      float* out = rows_of(act.h[l + 1], 0);
-      const float* bias = layer.b.data_ptr<float>();
-      for (int r = 0; r < n; ++r) {
-        std::memcpy(out + static_cast<std::size_t>(r) * layer.out, bias, sizeof(float) * layer.out);
-      }
-      gemm('n', 'n', layer.out, n, layer.in, layer.w.data_ptr<float>(), layer.out,
-           rows_of(act.h[l], 0), layer.in, 1.0f, out, layer.out);
+    const int units = layer.out;
+    // z = bias (each row), then z += x W (row-major x W is column-major W^T x^T); z goes to the
+    // output, or for a normalized layer to the LayerNorm buffer.
+    float* z = rows_of(layer.normalized() ? act.normalized[l + 1] : act.h[l + 1], 0);
+    const float* bias = layer.b.data_ptr<float>();
+    for (int r = 0; r < n; ++r) {
+      std::memcpy(z + static_cast<std::size_t>(r) * units, bias, sizeof(float) * units);
     }
-    if (l + 1 < layers) {
-      float* out = rows_of(act.h[l + 1], 0);
-      const std::int64_t count = rows * layer.out;
+    gemm('n', 'n', units, n, layer.in, layer.w.data_ptr<float>(), units, rows_of(act.h[l], 0),
+         layer.in, 1.0f, z, units);
+    float* out = rows_of(act.h[l + 1], 0);
+    if (layer.normalized()) {
+      // LayerNorm per row (see forward_aten): x^ = (z - mean) rstd in place, rstd kept, then
+      // h = relu(gain x^ + bias); mean and (two-pass) variance in float lanes.
+      const float* gain = layer.norm_gain.data_ptr<float>();
+      const float* shift = layer.norm_bias.data_ptr<float>();
+      float* rstd = act.rstd[l + 1].data_ptr<float>();
+      for (int r = 0; r < n; ++r) {
+        float* x = z + static_cast<std::size_t>(r) * units;
+        float* h = out + static_cast<std::size_t>(r) * units;
+        const float mean = lane_sum(units, [x](int j) { return x[j]; }) / static_cast<float>(units);
+        const float variance = lane_sum(units,
+                                        [x, mean](int j) {
+                                          const float c = x[j] - mean;
+                                          return c * c;
+                                        }) /
+                               static_cast<float>(units);
+        const float inv = 1.0f / std::sqrt(variance + static_cast<float>(kLayerNormEps));
+        rstd[r] = inv;
+        for (int j = 0; j < units; ++j) {
+          const float x_hat = (x[j] - mean) * inv;
+          x[j] = x_hat;
+          const float y = gain[j] * x_hat + shift[j];
+          h[j] = y < 0.0f ? 0.0f : y;
+        }
+      }
+    } else if (l + 1 < layers) {
+      const std::int64_t count = rows * units;
       for (std::int64_t i = 0; i < count; ++i) out[i] = out[i] < 0.0f ? 0.0f : out[i];
     }
   }
 }
+
+namespace {
+
+// layer_norm_backward() (the equations there) as loops over the rows: gain and bias gradients
+// from the rows [w0, w1), then dx over [in0, in1) in place of dy.
+void layer_norm_backward_cpu(const Layer& layer, Activations& act, int index, std::int64_t w0,
+                             std::int64_t w1, std::int64_t in0, std::int64_t in1) {
+  const int units = layer.out;
+  float* dy = rows_of(act.d[index], 0);
+  const float* x_hat = rows_of(act.normalized[index], 0);
+  const float* rstd = act.rstd[index].data_ptr<float>();
+  const float* gain = layer.norm_gain.data_ptr<float>();
+  float* g_gain = layer.g_norm_gain.data_ptr<float>();
+  float* g_bias = layer.g_norm_bias.data_ptr<float>();
+  std::fill(g_gain, g_gain + units, 0.0f);
+  std::fill(g_bias, g_bias + units, 0.0f);
+  for (std::int64_t r = w0; r < w1; ++r) {
+    const float* d = dy + r * units;
+    const float* x = x_hat + r * units;
+    for (int j = 0; j < units; ++j) {
+      g_gain[j] += d[j] * x[j];
+      g_bias[j] += d[j];
+    }
+  }
+  for (std::int64_t r = in0; r < in1; ++r) {
+    float* d = dy + r * units;
+    const float* x = x_hat + r * units;
+    const float mean_g =
+        lane_sum(units, [d, gain](int j) { return d[j] * gain[j]; }) / static_cast<float>(units);
+    const float mean_gx = lane_sum(units, [d, gain, x](int j) { return d[j] * gain[j] * x[j]; }) /
+                          static_cast<float>(units);
+    for (int j = 0; j < units; ++j) {
+      d[j] = rstd[r] * (d[j] * gain[j] - mean_g - x[j] * mean_gx);
+    }
+  }
+}
+
+}  // namespace
 
 void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
   if (blas_path_available(act.h[0])) {
@@ -396,7 +474,7 @@ void backward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t
       const float* h = rows_of(act.h[l], in0);
       const std::int64_t count = (in1 - in0) * layer.in;
       for (std::int64_t i = 0; i < count; ++i) dh[i] = h[i] <= 0.0f ? 0.0f : dh[i];
-      if (net[l - 1].normalized()) layer_norm_backward(net[l - 1], act, l, w0, w1, in0, in1);
+      if (net[l - 1].normalized()) layer_norm_backward_cpu(net[l - 1], act, l, w0, w1, in0, in1);
     }
   }
 }
