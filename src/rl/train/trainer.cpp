@@ -511,8 +511,10 @@ class Run {
   // reached the cadence), progress, signals. Checkpoints fall only between locksteps, so every
   // environment is in an episode or between two. The budget is checked at episode ends: a
   // step budget ends the run after the lockstep in which an episode ends at or past it (every
-  // episode that ended in it logged); an episode budget stops at exactly that many episodes.
-  // Episodes still in flight at the end are not logged.
+  // episode that ended in it logged); an episode budget stops at exactly that many episodes
+  // (episodes that ended in the same lockstep after it are dropped; their transitions stay in
+  // the replay). Episodes still in flight at the end are checkpointed, not logged: a resume with
+  // a larger budget continues them.
   TrainStatus loop() {
     part_start_ = Clock::now();
     rate_start_ = Clock::now();
@@ -535,11 +537,14 @@ class Run {
       for (int i = 0; i < collect_->size(); ++i) {
         const TrainingEnv::Step& s = collect_->result(i);
         if (!s.terminated && !s.truncated) continue;
+        if (config_.episodes > 0 && budget_reached()) {
+          p_.episodes[i].in_episode = false;  // past the episode budget: ended, not logged
+          continue;
+        }
         ended.push_back(log_episode(i));
         eval_due |= config_.eval_every > 0 && p_.episodes_done % config_.eval_every == 0;
         checkpoint_due |=
             config_.checkpoint_every > 0 && p_.episodes_done % config_.checkpoint_every == 0;
-        if (config_.episodes > 0 && budget_reached()) break;  // exactly the episode budget
       }
       if (ended.empty()) {
         if (g_stop_signal.load() != 0) {

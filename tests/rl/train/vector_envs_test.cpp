@@ -157,6 +157,26 @@ TEST(VectorEnvs, TheUpdateToDataRatioIsCountedInTransitions) {
   }
 }
 
+TEST(VectorEnvs, AnEpisodeBudgetStopsAtExactlyThatManyEpisodesAndCanBeExtended) {
+  // Four 200-step episodes end together at 800 and 1600 transitions: the budget of 5 stops after
+  // the first environment's second episode; the other three ended too and are dropped.
+  const std::string dir = run_dir("episode_budget");
+  ASSERT_EQ(train(tiny_pendulum(5, 4), options_for(dir)), TrainStatus::kFinished);
+  auto rows = cells_of(dir);
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[4][kTotalSteps], "1600");
+  // A larger budget on resume starts four new episodes (none replayed past its end).
+  TrainConfig more = load_run_config(dir);
+  more.episodes = 9;
+  ASSERT_EQ(train(more, options_for(dir, true)), TrainStatus::kFinished);
+  rows = cells_of(dir);
+  ASSERT_EQ(rows.size(), 9u);
+  for (int i = 5; i < 9; ++i) {
+    EXPECT_EQ(rows[i][kSteps], "200");
+    EXPECT_EQ(rows[i][kTotalSteps], "2400");
+  }
+}
+
 class VectorEnvsRun : public ::testing::TestWithParam<const char*> {};
 
 // Four nav environments with 3-step returns, stopped after a lockstep with episodes in flight
