@@ -358,7 +358,7 @@ void add_eval_commands(CLI::App& app) {
   auto* eval = app.add_subcommand(
       "eval", "Evaluate a classical planner or a trained policy on a scenario (docs/METRICS.md)");
   auto* planner = eval->add_option("--planner", args->planner, "Classical planner: apf or dwa")
-                      ->check(CLI::IsMember({"apf", "dwa"}));
+                      ->check(CLI::IsMember(planner_names()));
   auto* policy =
       eval->add_option("--policy", args->policy, "Trained policy file (policy.* of a run)");
   planner->excludes(policy);

@@ -35,15 +35,6 @@ std::string tag_of(const std::string& id) {
 
 }  // namespace
 
-std::uint64_t fnv1a64(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
 std::string resolve_scene_file(const std::string& scene, const std::string& config_dir,
                                const std::string& paper_scenes_dir) {
   if (scene.find('/') == std::string::npos && scene.find(".yaml") == std::string::npos) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sacnav/core/error.hpp"
+#include "sacnav/core/hash.hpp"
 
 namespace sacnav::rl {
 
@@ -98,18 +99,9 @@ class ByteReader {
   std::string source_;
 };
 
-/// FNV-1a 64 of `size` bytes (the standard offset basis unless another is given: files written
-/// before the fix used kFnvOffsetLegacy, a digit short).
-inline constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
-inline constexpr std::uint64_t kFnvOffsetLegacy = 1469598103934665603ULL;
-inline std::uint64_t fnv1a64(const char* data, std::size_t size,
-                             std::uint64_t offset = kFnvOffset) {
-  std::uint64_t h = offset;
-  for (std::size_t i = 0; i < size; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
+// FNV-1a 64 (sacnav/core/hash.hpp) under the names the learner's files use.
+using ::sacnav::fnv1a64;
+using ::sacnav::kFnvOffset;
+using ::sacnav::kFnvOffsetLegacy;
 
 }  // namespace sacnav::rl

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sacnav/core/hash.hpp"
 #include "sacnav/experiment/experiment_config.hpp"
 #include "sacnav/rl/train/trainer.hpp"
 
@@ -52,9 +53,6 @@ std::string scene_name_of(const std::string& file);
 /// Expands a validated config into its runs. `out_root` replaces config.out when not empty.
 Grid expand_grid(const ExperimentConfig& config, const std::string& source,
                  const std::string& paper_scenes_dir, const std::string& out_root = "");
-
-/// Standard FNV-1a 64 of `text` (offset basis 14695981039346656037).
-std::uint64_t fnv1a64(const std::string& text);
 
 /// A share of the grid: shard `index` (1-based) of `count`.
 struct Shard {
