@@ -5,6 +5,7 @@
 # policies also with --global-plan shortest. Results: OUT/<name>-<set>[-plan]/eval.json; tables
 # with tools/generalization.py table.
 #   tools/evaluate-generalization.sh runs/eval models/generalist.sacnav models/generalist-paper-obs.sacnav
+# PLANNERS="" skips the classical baselines (default "dwa apf"); SACNAV names the binary.
 set -euo pipefail
 out=${1:?usage: tools/evaluate-generalization.sh OUT [POLICY...]}
 shift
@@ -24,7 +25,7 @@ run() {  # name set tag args...
     --env-config $env_config --no-trajectories --out "$dir" > "$dir.log"
 }
 mkdir -p "$out"
-for planner in dwa apf; do
+for planner in ${PLANNERS-dwa apf}; do
   for set in test paper; do run $planner $set "" --planner $planner; done
 done
 for policy in "$@"; do
