@@ -13,6 +13,7 @@
 
 #include "apps/cli_util.hpp"
 #include "apps/commands.hpp"
+#include "rl/agents/sac_agent_testing.hpp"
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/rng.hpp"
 #include "sacnav/rl/agents/sac_agent.hpp"
@@ -112,6 +113,12 @@ void run_bench_learner(const BenchArgs& args) {
     cpu_ratios.push_back(cpu_per_gemm / cpu_per_update);
   }
 
+  // Where one update's time goes: the same updates again with the phases timed.
+  SacAgentTesting::time_phases(agent, true);
+  for (int i = 0; i < args.updates; ++i) agent.update(batch, rng);
+  const auto phase_seconds = SacAgentTesting::phase_seconds(agent);
+  SacAgentTesting::time_phases(agent, false);
+
   // Actor inference for one observation: the torch-free float forward (what eval and ROS use)
   // and LibTorch's path in the agent.
   PolicyFile file;
@@ -136,12 +143,34 @@ void run_bench_learner(const BenchArgs& args) {
     torch_us.push_back(seconds_since(t0) * 1e6);
   }
 
+  // Batched acting: one act_batch forward for 1 and for 16 observations (median of 200 each).
+  nlohmann::json act_batch_us;
+  for (int rows : {1, 16}) {
+    std::vector<float> many(static_cast<std::size_t>(rows) * args.obs_dim, 0.5f);
+    std::vector<float> actions(static_cast<std::size_t>(rows) * args.action_dim);
+    std::vector<double> us;
+    for (int i = 0; i < 220; ++i) {
+      const auto t0 = Clock::now();
+      agent.act_batch(many.data(), rows, actions.data(), false, rng);
+      if (i >= 20) us.push_back(seconds_since(t0) * 1e6);
+    }
+    act_batch_us[std::to_string(rows)] = median(us);
+  }
+
   nlohmann::json out;
   out["hidden"] = config.hidden;
   out["batch"] = args.batch;
   out["threads"] = args.threads;
   out["device"] = args.device;
   out["threading"] = learner_threading();
+  out["blas_core"] = learner_blas_core();
+  nlohmann::json phases;
+  for (int p = 0; p < SacAgentTesting::kPhases; ++p) {
+    phases[SacAgentTesting::kPhaseNames[p]] =
+        phase_seconds[static_cast<std::size_t>(p)] * 1e6 / args.updates;
+  }
+  out["update_phases_us"] = phases;
+  out["act_batch_us"] = act_batch_us;
   out["updates_timed"] = args.updates * args.rounds;
   out["update_gflop"] = flops / 1e9;
   out["update_ms_median"] = median(update_times) * 1e3;

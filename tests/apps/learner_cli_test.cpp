@@ -186,11 +186,18 @@ TEST(LearnerCli, BenchLearnerPrintsOneJsonObject) {
           "--inference-calls 50");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"updates_per_second", "update_gflops", "sgemm_gflops", "ratio",
-                          "actor_inference_us", "threading"}) {
+  for (const char* key :
+       {"updates_per_second", "update_gflops", "sgemm_gflops", "ratio", "actor_inference_us",
+        "threading", "blas_core", "update_phases_us", "act_batch_us"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_GT(j.at("updates_per_second").get<double>(), 0.0);
+  // Every phase of the update is reported, and the phases add up to a positive time.
+  EXPECT_EQ(j.at("update_phases_us").size(), 9u);
+  double phases = 0.0;
+  for (const auto& [name, us] : j.at("update_phases_us").items()) phases += us.get<double>();
+  EXPECT_GT(phases, 0.0);
+  EXPECT_GT(j.at("act_batch_us").at("16").get<double>(), 0.0);
 }
 
 }  // namespace

@@ -57,6 +57,10 @@ std::string learner_threading() {
   return out;
 }
 
+std::string learner_blas_core() {
+  return openblas_get_corename != nullptr ? std::string(openblas_get_corename()) : std::string();
+}
+
 bool cuda_available() {
   return at::hasCUDA();
 }

@@ -15,6 +15,8 @@ void set_learner_threads(int threads);
 /// benchmarks; the kernel is OpenBLAS's own choice for this CPU unless OPENBLAS_CORETYPE forces
 /// one).
 std::string learner_threading();
+/// The OpenBLAS kernel in use ("Zen", "Haswell", ...), or "" if the BLAS is not OpenBLAS.
+std::string learner_blas_core();
 /// True if LibTorch was built with CUDA and a device is present.
 bool cuda_available();
 /// Seconds for one pass over the given matrix products ({m, k, n, transpose_a, transpose_b}:
