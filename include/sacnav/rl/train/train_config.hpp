@@ -64,7 +64,7 @@ struct TrainConfig : AgentSections {
   std::string scenario;     ///< scenario file, folder or comma-separated list (env nav)
   std::int64_t seed{1};     ///< seeds every random stream of the run
   int episodes{0};          ///< budget in episodes (0: use steps)
-  std::int64_t steps{0};    ///< budget in environment steps, checked at episode ends
+  std::int64_t steps{0};    ///< budget in environment steps (transitions), checked at episode ends
   std::int64_t warmup_steps{1000};  ///< uniform random actions before the first update
   int updates_per_step{1};          ///< gradient steps per update round after warm-up
   int update_every{1};  ///< environment steps between update rounds (UTD = updates_per_step / it)
