@@ -7,7 +7,10 @@
 // the reference softlearning implementation does): one actor forward over [next_obs; obs], one
 // forward of the fused twin critics over [(obs, a); (obs, a_pi)], one target-critic forward, and
 // a hand-written backward that computes only the gradients that are used (no critic weight
-// gradients from the actor loss, no gradients into targets). See docs/BENCHMARKS.md.
+// gradients from the actor loss, no gradients into targets). On the CPU the element-wise work
+// (head, losses, upstream gradients, per-sample terms) runs as loops over the rows and the
+// matrix products go straight to LibTorch's sgemm: no operator dispatch and no heap allocation
+// per update; elsewhere (CUDA) the same equations run as ATen operators. See docs/BENCHMARKS.md.
 #include <array>
 #include <cstdint>
 #include <memory>
