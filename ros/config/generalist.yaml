@@ -1,7 +1,7 @@
 # sacnav_planner with the generalist policy (models/generalist.sacnav, docs/ROS.md "The generalist
 # planner on ROS"):
 #   roslaunch sacnav_ros planner.launch policy:=$PWD/models/generalist.sacnav \
-#     config:=$(rospack find sacnav_ros)/config/generalist.yaml
+#     config:=$PWD/ros/config/generalist.yaml
 # The policy file records its sensor (the generalist observation preset: 108 rays over 360 deg,
 # reduced to 36 sectors by minimum inside the policy, 3 stacked scans, the previous command); the
 # node refuses to start unless lidar/* below match it (it names the parameter). The node turns any

@@ -4,7 +4,7 @@
        '{header: {frame_id: map}, pose: {position: {x: 2.4, y: 1.8}, orientation: {w: 1}}}'
      The generalist policy needs its sensor layout (docs/ROS.md, "The generalist planner on ROS"):
        roslaunch sacnav_ros demo.launch scenario:=$PWD/scenarios/test/clutter-901030.yaml
-         policy:=$PWD/models/generalist.sacnav config:=$(rospack find sacnav_ros)/config/generalist.yaml -->
+         policy:=$PWD/models/generalist.sacnav config:=$PWD/ros/config/generalist.yaml -->
 <launch>
   <arg name="scenario" doc="scenario YAML file"/>
   <arg name="policy" default=""/>

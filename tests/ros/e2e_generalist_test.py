@@ -5,8 +5,8 @@ sacnav_sim runs a generated held-out world (a scenarios/test file: never drawn i
 the default 360-beam laser, at 2x real time with /clock; sacnav_planner drives with
 models/generalist.sacnav and the lidar parameters of ros/config/generalist.yaml (loaded onto the
 master as `rosparam load` would). The test checks:
-  1. with the default lidar parameters, the planner refuses the generalist policy: exit code 2 and
-     a message naming lidar/beams;
+  1. with the default lidar parameters, or the policy's beam count over the default angles, the
+     planner refuses the generalist policy: exit code 2 and a message naming the parameter;
   2. the goal, sent in the map frame, is reached (status goal_reached, robot within 0.25 m) within
      the time bound, with no collision report from the simulator;
   3. again from the world's start, with the world's global plan (the exact shortest path keeping
@@ -50,17 +50,22 @@ def run(args, port, procs, outcome):
     base.wait_for(lambda: base.port_open(port), 20.0, "rosmaster on port %d" % port)
     procs.start("rosout", ["/usr/lib/rosout/rosout"])
 
-    # 1. The default lidar layout (10 beams over the front 180 deg) is not the policy's.
-    p = procs.start("planner_default_lidar", [args.planner_node, "__name:=planner_default_lidar",
-                                              "_policy:=" + args.policy])
-    try:
-        p.wait(timeout=20.0)
-    except subprocess.TimeoutExpired:
-        raise base.Failure("the planner took the generalist policy with the default lidar")
-    log = procs.log_tail("planner_default_lidar", 50)
-    if p.returncode != 2 or "lidar/beams = 10" not in log:
-        raise base.Failure("default lidar: exit code %s (expected 2), log: %s" % (p.returncode, log))
-    base.say("e2e_generalist: default lidar refused (exit code 2, lidar/beams named)")
+    # 1. The default lidar layout (10 beams over the front 180 deg) is not the policy's, nor are
+    #    its 108 beams over the default angles.
+    for name, extra, expected in (
+            ("planner_default_lidar", [], "lidar/beams = 10"),
+            ("planner_beams_only", ["_lidar/beams:=108"], "lidar/angle_min_deg = -90")):
+        p = procs.start(name, [args.planner_node, "__name:=" + name, "_policy:=" + args.policy]
+                        + extra)
+        try:
+            p.wait(timeout=20.0)
+        except subprocess.TimeoutExpired:
+            raise base.Failure("%s: the planner took the generalist policy" % name)
+        log = procs.log_tail(name, 50)
+        if p.returncode != 2 or expected not in log:
+            raise base.Failure("%s: exit code %s (expected 2, '%s'), log: %s"
+                               % (name, p.returncode, expected, log))
+    base.say("e2e_generalist: mismatched lidar parameters refused (exit code 2, parameter named)")
 
     import rospy
     from geometry_msgs.msg import PoseStamped
