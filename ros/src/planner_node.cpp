@@ -226,6 +226,13 @@ class PlannerNode {
       ROS_ERROR("sacnav_planner: goal ignored, non-finite position (%f, %f)", x, y);
       return;
     }
+    // A goal from the goal topic replaces a plan that ends elsewhere: the policy must not keep
+    // following the old plan's sub-goal (a global planner re-plans and publishes a new one).
+    const std::vector<Vec2>& plan = core_.plan().points();
+    if (!plan.empty() && std::hypot(plan.back().x - x, plan.back().y - y) > 1e-6) {
+      core_.set_plan({});
+      ROS_INFO("sacnav_planner: the new goal drops the plan");
+    }
     core_.set_goal({x, y});
     markers_.markers[1].pose.position.x = x;
     markers_.markers[1].pose.position.y = y;

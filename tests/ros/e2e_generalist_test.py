@@ -12,7 +12,8 @@ master as `rosparam load` would). The test checks:
   3. again from the world's start, with the world's global plan (the exact shortest path keeping
      0.1 m of clearance, as `sacnav eval --global-plan shortest` uses; written by ros_global_plan)
      published on the planner's plan topic (nav_msgs/Path in map): the goal is reached, no
-     collision report;
+     collision report; then a goal at the start, on the goal topic, replaces the plan (the robot
+     drives toward it);
 and draws both runs from their bags (tools/bag_path_plot.py). A missing policy file fails.
 Outcome: OUT/e2e_generalist.json. Reuses the process machinery of tests/ros/e2e_test.py.
 Run with Debian's /usr/bin/python3.
@@ -186,9 +187,33 @@ def run(args, port, procs, outcome):
             odom, collisions = seen["odom"], seen["collisions"]
         distance = math.hypot(odom[0] - gx, odom[1] - gy)
         state = status().get("state")
-        procs.stop(recorder)
-        procs.stop(planner)
+        procs.stop(recorder)  # the bag holds the drive to the goal only
+        if with_plan and state == "goal_reached":
+            # A goal on the goal topic then replaces the plan: the robot drives toward it (with
+            # the old plan kept, its sub-goal would stay at the old goal, where the robot is).
+            back = PoseStamped()
+            back.header.frame_id = "map"
+            back.pose.position.x = float(scene["start"]["x"])
+            back.pose.position.y = float(scene["start"]["y"])
+            back.pose.orientation.w = 1.0
+            goal_pub.publish(back)
+            base.wait_for(lambda: status().get("state") == "driving", 10.0, "the new goal")
+            d0, t1 = float(status()["goal_distance"]), rospy.get_time()
+            # It turns around among the obstacles first: 0.5 m closer within 15 simulated s.
+            base.wait_for(lambda: float(status().get("goal_distance", d0)) < d0 - 0.5
+                          or rospy.get_time() - t1 > 15.0, 15.0 / args.time_scale + 10.0,
+                          "progress toward the new goal")
+            d1 = float(status()["goal_distance"])
+            if d1 > d0 - 0.5:
+                raise base.Failure("a new goal after the plan: goal distance %.2f -> %.2f m in "
+                                   "15 simulated s" % (d0, d1))
+            base.say("e2e_generalist: a new goal drops the plan (goal distance %.2f -> %.2f m)"
+                     % (d0, d1))
+        procs.stop(planner)  # its log is complete once it has exited
         procs.stop(sim)
+        if with_plan and state == "goal_reached" and \
+                "the new goal drops the plan" not in procs.log_tail(node, 400):
+            raise base.Failure("a new goal after the plan: the planner did not drop the plan")
         result = {"state": state, "time_s": round(elapsed, 2), "goal_distance_m": round(distance, 3),
                   "collision_reports": collisions, "bag": bag}
         # The path from the bag.
