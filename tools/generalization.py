@@ -15,7 +15,7 @@
   tools/generalization.py seeds SEED=EVAL_JSON [SEED=EVAL_JSON ...]
       Seeds as the unit: per family (and overall) the success, collision, timeout and SPL of
       every seed's policy on the same episodes, and their mean over seeds with a 95 % Student-t
-      interval (tools/report.py's mean_ci), from multi-world eval.json files.
+      interval (tools/report.py's mean_ci, clipped to [0, 1]), from multi-world eval.json files.
 """
 import argparse
 import csv
@@ -182,6 +182,7 @@ def seeds(args):
           " | mean over seeds [95 % t-interval] |")
     print("|---|---|" + "---|" * len(names) + "---|")
     for fam, metric, values, (m, lo, hi, n) in seed_rows(results):
+        lo, hi = max(lo, 0.0), min(hi, 1.0)  # rates and SPL live in [0, 1]
         cells = " | ".join("-" if v is None else f"{v:.3f}" for v in values)
         interval = f"{m:.3f} [{lo:.3f}, {hi:.3f}] (n = {n})" if n > 1 else f"{m:.3f} (n = {n})"
         print(f"| {fam} | {metric} | {cells} | {interval} |")
