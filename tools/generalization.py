@@ -118,11 +118,7 @@ def table(args):
     results = []
     for item in args.results:
         name, path = item.split("=", 1)
-        with open(path) as f:
-            j = json.load(f)
-        groups = {g["name"]: summary_row(g["summary"]) for g in j["families"]}
-        groups["all"] = summary_row(j["aggregate"]["summary"])
-        results.append((name, groups))
+        results.append((name, load_groups(path)))
     families = []
     for _, groups in results:
         for fam in groups:

@@ -61,8 +61,7 @@ int main(int argc, char** argv) {
     const sacnav::ShortestPath path =
         planner.plan({scenario.start.x, scenario.start.y}, scenario.goal);
     if (!path.found) {
-      std::fprintf(stderr, "ros_global_plan: %s: the goal is unreachable\n",
-                   scenario_path.c_str());
+      std::fprintf(stderr, "ros_global_plan: %s: the goal is unreachable\n", scenario_path.c_str());
       return 2;
     }
     // Straight segments are split so that a plan follower sees poses every `spacing` metres,
@@ -82,9 +81,10 @@ int main(int argc, char** argv) {
                 scenario_path.c_str(), path.length, clearance);
     std::printf("header: {frame_id: %s}\nposes:\n", frame.c_str());
     for (const sacnav::Vec2& p : points) {
-      std::printf("- {header: {frame_id: %s}, pose: {position: {x: %.6f, y: %.6f, z: 0.0}, "
-                  "orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}}}\n",
-                  frame.c_str(), p.x, p.y);
+      std::printf(
+          "- {header: {frame_id: %s}, pose: {position: {x: %.6f, y: %.6f, z: 0.0}, "
+          "orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}}}\n",
+          frame.c_str(), p.x, p.y);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -22,6 +22,8 @@ inline std::uint64_t fnv1a64(const char* data, std::size_t size,
   }
   return h;
 }
-inline std::uint64_t fnv1a64(std::string_view text) { return fnv1a64(text.data(), text.size()); }
+inline std::uint64_t fnv1a64(std::string_view text) {
+  return fnv1a64(text.data(), text.size());
+}
 
 }  // namespace sacnav
