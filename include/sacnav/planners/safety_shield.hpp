@@ -1,0 +1,84 @@
+#pragma once
+// Safety shield: a collision monitor between any policy and the robot, as deployed stacks put one
+// after the local planner (Nav2's collision_monitor, "approach" model; shielded RL, Alshiekh et
+// al. 2018). Each control step it forward-simulates the proposed (omega, v) as an arc against the
+// current scan's hit points and lowers v to the largest value that keeps the robot disc
+// `margin` clear of every point for `horizon` seconds (braking at the robot's acceleration limit
+// where it has one). It never changes omega and never raises v: turning in place is always free
+// for a disc robot, so the shield cannot make a command less safe, only slower. It sees what the
+// scan sees: obstacles between beams, behind the scan or moving are not modelled.
+// Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
+// `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
+#include <string>
+#include <vector>
+
+#include "sacnav/env/policy.hpp"
+
+namespace sacnav {
+
+struct SafetyShieldConfig {
+  bool enabled{false};
+  double horizon{0.3};  ///< seconds the command must stay clear (>= one control period)
+  /// Metres kept between the robot disc and every hit point. The default keeps the centre
+  /// 0.145 m from every point, beyond the paper's collision reading c_o = 0.13 m.
+  double margin{0.04};
+  int speed_samples{8};  ///< v candidates from the command down to 0 (>= 1)
+
+  void visit(FieldVisitor& v) {
+    v.field("enabled", enabled);
+    v.field("horizon", horizon, "s");
+    v.field("margin", margin, "m");
+    v.field("speed_samples", speed_samples, "count");
+  }
+};
+/// Throws InputError naming `source` and the key (shield.<key>) for out-of-range values.
+void validate_safety_shield_config(const SafetyShieldConfig& config, const std::string& source);
+
+class SafetyShield {
+ public:
+  /// `lidar` is the sensor whose readings filter() gets; `dt` the control period (s).
+  SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, double dt,
+               SafetyShieldConfig config);
+  /// The command to send: `command` with v lowered where needed. `current_v` is the robot's
+  /// velocity now (m/s; it matters only with an acceleration limit). Throws InputError when the
+  /// reading count differs from the lidar's. No allocation.
+  Action filter(const Observation& obs, Action command, double current_v = 0.0);
+  /// Steps since construction at which filter() lowered v.
+  long interventions() const { return interventions_; }
+
+ private:
+  /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
+  /// started now, over the horizon, braking from v at the acceleration limit after one period.
+  double arc_clearance(double omega, double v) const;
+  RobotConfig robot_;
+  double range_cutoff_;
+  double dt_;
+  SafetyShieldConfig config_;
+  std::vector<double> beam_cos_, beam_sin_;
+  std::vector<double> hit_x_, hit_y_;  ///< hit points of the current scan, robot frame
+  int hits_{0};
+  long interventions_{0};
+};
+
+/// A policy with the shield after it: act() returns the shielded command and tells the inner
+/// policy (Policy::executed) what was sent, so an observation that includes the previous command
+/// sees the robot's real one. `inner` must outlive it.
+class ShieldedPolicy : public Policy {
+ public:
+  ShieldedPolicy(Policy& inner, const RobotConfig& robot, const LidarConfig& lidar, double dt,
+                 SafetyShieldConfig config);
+  void reset() override;
+  Action act(const Observation& obs) override;
+  std::string name() const override { return inner_.name(); }
+  bool required_lidar(LidarConfig& lidar) const override { return inner_.required_lidar(lidar); }
+  /// Steps since the last reset() at which the shield lowered v.
+  int episode_interventions() const { return episode_interventions_; }
+
+ private:
+  Policy& inner_;
+  SafetyShield shield_;
+  Action last_{};
+  int episode_interventions_{0};
+};
+
+}  // namespace sacnav

@@ -1,0 +1,132 @@
+#include "sacnav/planners/safety_shield.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planners/beams.hpp"
+#include "sacnav/core/error.hpp"
+
+namespace sacnav {
+namespace {
+
+/// Arc-length spacing of the checked poses (m): the clearance between two checked poses can be
+/// at most half of it below the smaller checked value, which the margin must cover.
+constexpr double kArcStep = 0.01;
+
+}  // namespace
+
+void validate_safety_shield_config(const SafetyShieldConfig& c, const std::string& source) {
+  auto bad = [&](const char* key, const char* rule, double value) {
+    throw InputError(source + ": shield." + key + " " + rule + ", got " + std::to_string(value));
+  };
+  if (!(c.horizon > 0.0 && c.horizon <= 10.0)) bad("horizon", "must be in (0, 10] s", c.horizon);
+  if (!(c.margin >= kArcStep / 2 && c.margin <= 1.0)) {
+    bad("margin", "must be in [0.005, 1] m (it covers the 0.01 m spacing of the checked poses)",
+        c.margin);
+  }
+  if (c.speed_samples < 1 || c.speed_samples > 1000) {
+    bad("speed_samples", "must be in [1, 1000]", c.speed_samples);
+  }
+}
+
+SafetyShield::SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, double dt,
+                           SafetyShieldConfig config)
+    : robot_(robot),
+      range_cutoff_(planners_detail::kNoHitFraction * lidar.range_max),
+      dt_(dt),
+      config_(config) {
+  validate_safety_shield_config(config_, "safety shield");
+  SACNAV_DEMAND(dt > 0.0 && lidar.beams > 0);
+  for (double angle : planners_detail::beam_angles(lidar)) {
+    beam_cos_.push_back(std::cos(angle));
+    beam_sin_.push_back(std::sin(angle));
+  }
+  hit_x_.resize(beam_cos_.size());
+  hit_y_.resize(beam_cos_.size());
+}
+
+double SafetyShield::arc_clearance(double omega, double v) const {
+  // The robot holds (omega, v) for the horizon, then brakes along the same arc (curvature
+  // omega / v) at its acceleration limit, if it has one.
+  const double hold = std::max(config_.horizon, dt_);
+  double length = v * hold;
+  if (robot_.max_linear_accel > 0.0) length += v * v / (2.0 * robot_.max_linear_accel);
+  const double curvature = v > 0.0 ? omega / v : 0.0;
+  const int samples = std::max(1, static_cast<int>(std::ceil(length / kArcStep)));
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int j = 1; j <= samples; ++j) {
+    const double s = length * j / samples;
+    double cx = s, cy = 0.0;
+    if (std::abs(curvature * s) > 1e-9) {
+      cx = std::sin(curvature * s) / curvature;
+      cy = (1.0 - std::cos(curvature * s)) / curvature;
+    }
+    for (int i = 0; i < hits_; ++i) {
+      const double dx = hit_x_[i] - cx, dy = hit_y_[i] - cy;
+      nearest = std::min(nearest, dx * dx + dy * dy);
+    }
+  }
+  return std::sqrt(nearest);
+}
+
+Action SafetyShield::filter(const Observation& obs, Action command, double current_v) {
+  if (obs.ranges.size() != beam_cos_.size()) {
+    throw InputError("safety shield: expected " + std::to_string(beam_cos_.size()) +
+                     " range readings, got " + std::to_string(obs.ranges.size()));
+  }
+  if (!(command.v > 0.0)) return command;
+  // Hit points that any checked arc can come near (the longest arc is the command's own).
+  double reach = command.v * std::max(config_.horizon, dt_) + robot_.radius + config_.margin;
+  if (robot_.max_linear_accel > 0.0) {
+    reach += command.v * command.v / (2.0 * robot_.max_linear_accel);
+  }
+  hits_ = 0;
+  double now = std::numeric_limits<double>::infinity();  // centre to the nearest hit point
+  for (std::size_t k = 0; k < beam_cos_.size(); ++k) {
+    const double r = obs.ranges[k];
+    if (!(r >= 0.0) || !(r < range_cutoff_) || r > reach) continue;  // NaN, no hit, out of reach
+    hit_x_[hits_] = r * beam_cos_[k];
+    hit_y_[hits_] = r * beam_sin_[k];
+    ++hits_;
+    now = std::min(now, r);
+  }
+  if (hits_ == 0) return command;
+  // Keep the margin; where the robot is already closer, do not get closer still.
+  const double required = std::min(robot_.radius + config_.margin, now) - 1e-9;
+  // The slowest v the robot can reach within this step.
+  const double floor_v = robot_.max_linear_accel > 0.0
+                             ? std::max(0.0, current_v - robot_.max_linear_accel * dt_)
+                             : 0.0;
+  const int n = config_.speed_samples;
+  for (int k = 0; k <= n; ++k) {
+    const double v = command.v * (n - k) / n;
+    if (v <= floor_v || arc_clearance(command.omega, v) >= required) {
+      if (k > 0) ++interventions_;
+      return {command.omega, std::max(v, std::min(floor_v, command.v))};
+    }
+  }
+  SACNAV_DEMAND(false);  // k = n gives v = 0 <= floor_v
+  return command;
+}
+
+ShieldedPolicy::ShieldedPolicy(Policy& inner, const RobotConfig& robot, const LidarConfig& lidar,
+                               double dt, SafetyShieldConfig config)
+    : inner_(inner), shield_(robot, lidar, dt, config) {}
+
+void ShieldedPolicy::reset() {
+  inner_.reset();
+  last_ = Action{};
+  episode_interventions_ = 0;
+}
+
+Action ShieldedPolicy::act(const Observation& obs) {
+  const Action proposed = inner_.act(obs);
+  const long before = shield_.interventions();
+  last_ = shield_.filter(obs, proposed, last_.v);
+  episode_interventions_ += static_cast<int>(shield_.interventions() - before);
+  inner_.executed(last_);
+  return last_;
+}
+
+}  // namespace sacnav

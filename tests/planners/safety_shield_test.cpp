@@ -1,0 +1,210 @@
+#include "sacnav/planners/safety_shield.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "planners/planner_test_util.hpp"
+#include "sacnav/core/config.hpp"
+#include "sacnav/core/error.hpp"
+#include "sacnav/core/rng.hpp"
+
+namespace sacnav {
+namespace {
+
+using test::open_observation;
+using test::planner_scene;
+using test::roll_out;
+
+SafetyShieldConfig on(double horizon = 0.3, double margin = 0.04) {
+  SafetyShieldConfig c;
+  c.enabled = true;
+  c.horizon = horizon;
+  c.margin = margin;
+  return c;
+}
+
+/// Drives a constant command, whatever it sees; remembers what it was told was executed.
+class Constant final : public Policy {
+ public:
+  explicit Constant(Action a) : a_(a) {}
+  Action act(const Observation&) override { return a_; }
+  void executed(const Action& command) override { executed_ = command; }
+  std::string name() const override { return "constant"; }
+  Action executed_{-9.0, -9.0};
+
+ private:
+  Action a_;
+};
+
+/// Random commands from a seeded generator (a policy that knows nothing).
+class Wild final : public Policy {
+ public:
+  Wild(const RobotConfig& robot, std::uint64_t seed) : robot_(robot), rng_(seed) {}
+  Action act(const Observation&) override {
+    // Mostly full speed: the hardest case for the shield.
+    const double v = rng_.uniform() < 0.7 ? robot_.v_max : rng_.uniform(0.0, robot_.v_max);
+    return {rng_.uniform(robot_.omega_min, robot_.omega_max), v};
+  }
+  std::string name() const override { return "wild"; }
+
+ private:
+  RobotConfig robot_;
+  Rng rng_;
+};
+
+std::shared_ptr<const Scenario> wide_scene(const std::string& obstacles,
+                                           const std::string& extra = "") {
+  return std::make_shared<const Scenario>(parse_scenario(
+      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.0, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 1.5, y: 1.5}\nlidar: {beams: 360, angle_min_deg: -180.0, angle_max_deg: 179.0}\n" +
+          extra + "obstacles: " + obstacles + "\n",
+      "shield_test"));
+}
+
+TEST(SafetyShield, OpenSpaceLeavesTheCommandUnchanged) {
+  const auto s = planner_scene("[]");
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, on());
+  const Action a = shield.filter(open_observation(*s, 2.0, 0.3), {0.7, 0.3});
+  EXPECT_DOUBLE_EQ(a.omega, 0.7);
+  EXPECT_DOUBLE_EQ(a.v, 0.3);
+  EXPECT_EQ(shield.interventions(), 0);
+}
+
+TEST(SafetyShield, StopsBeforeAWallAhead) {
+  const auto s = planner_scene("[]");
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, on(0.3, 0.02));
+  Observation obs = open_observation(*s, 2.0, 0.0);
+  // Hit points 10 deg left and right of ahead, 0.16 m from the centre.
+  obs.ranges[4] = obs.ranges[5] = 0.16;
+  const Action a = shield.filter(obs, {0.0, 0.34});
+  // The robot may travel at most 0.16 - 0.105 - 0.02 = 0.035 m in the 0.3 s horizon.
+  EXPECT_LE(a.v * 0.3, 0.035 + 1e-3);
+  EXPECT_LT(a.v, 0.34);
+  EXPECT_DOUBLE_EQ(a.omega, 0.0);
+  EXPECT_EQ(shield.interventions(), 1);
+}
+
+TEST(SafetyShield, LetsTheRobotMoveAwayFromAPointInsideTheMargin) {
+  const auto s = planner_scene("[]");
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, on());
+  Observation obs = open_observation(*s, 2.0, 0.0);
+  obs.ranges[0] = 0.11;  // a point 5 mm off the robot's right side, inside the margin
+  // Driving on never brings the robot closer to it: allowed, straight or curving.
+  EXPECT_DOUBLE_EQ(shield.filter(obs, {0.0, 0.3}).v, 0.3);
+  EXPECT_DOUBLE_EQ(shield.filter(obs, {1.5, 0.3}).v, 0.3);
+  // Turning in place is always allowed.
+  EXPECT_DOUBLE_EQ(shield.filter(obs, {-2.0, 0.0}).omega, -2.0);
+  // A second point ahead still stops it.
+  obs.ranges[4] = obs.ranges[5] = 0.15;
+  EXPECT_LT(shield.filter(obs, {0.0, 0.3}).v, 0.3);
+}
+
+TEST(SafetyShield, NeverRaisesSpeedNorChangesTheTurnRate) {
+  const auto s = planner_scene("[]");
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, on(0.5, 0.05));
+  Rng rng(7);
+  for (int k = 0; k < 20000; ++k) {
+    Observation obs = open_observation(*s, 1.0, 0.0);
+    for (double& r : obs.ranges) r = rng.uniform() < 0.5 ? rng.uniform(0.0, 1.0) : r;
+    if (k % 7 == 0) obs.ranges[k % obs.ranges.size()] = std::numeric_limits<double>::quiet_NaN();
+    const Action c{rng.uniform(-2.0, 2.0), rng.uniform(-0.1, 0.34)};
+    const Action a = shield.filter(obs, c);
+    ASSERT_DOUBLE_EQ(a.omega, c.omega);
+    ASSERT_LE(a.v, c.v);
+    if (c.v > 0.0) ASSERT_GE(a.v, 0.0);
+  }
+}
+
+TEST(SafetyShield, RespectsTheBrakingLimit) {
+  auto s = std::make_shared<Scenario>(*planner_scene("[]"));
+  s->robot.max_linear_accel = 0.5;  // 0.05 m/s per 0.1 s step
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, on());
+  Observation obs = open_observation(*s, 2.0, 0.0);
+  obs.ranges[4] = obs.ranges[5] = 0.13;
+  // The robot cannot drop from 0.3 m/s below 0.25 m/s within one step: that is the least it gets.
+  EXPECT_NEAR(shield.filter(obs, {0.0, 0.3}, 0.3).v, 0.25, 1e-12);
+  // Braking distance counts: farther than the horizon alone would need, v is already lowered.
+  obs.ranges[4] = obs.ranges[5] = 0.28;
+  SafetyShield unlimited(planner_scene("[]")->robot, s->lidar, s->sim.dt, on());
+  EXPECT_LT(shield.filter(obs, {0.0, 0.3}, 0.3).v, unlimited.filter(obs, {0.0, 0.3}).v);
+}
+
+TEST(SafetyShield, RefusesAReadingCountThatIsNotTheSensors) {
+  const auto s = planner_scene("[]");
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, on());
+  Observation obs = open_observation(*s, 1.0, 0.0);
+  obs.ranges.pop_back();
+  EXPECT_THROW(shield.filter(obs, {0.0, 0.3}), InputError);
+}
+
+TEST(SafetyShield, ConfigErrorsNameTheKey) {
+  for (const char* text : {"horizon: 0.0", "horizon: .nan", "margin: 0.001", "margin: 2.0",
+                           "speed_samples: 0", "enabled: maybe"}) {
+    try {
+      const auto c = config_from_yaml_text<SafetyShieldConfig>(text, "shield.yaml");
+      validate_safety_shield_config(c, "shield.yaml");
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const InputError& e) {
+      const std::string key = std::string(text).substr(0, std::string(text).find(':'));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("shield.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(ShieldedPolicy, TellsThePolicyWhatWasSentAndCountsPerEpisode) {
+  const auto s = planner_scene("[]");
+  Constant inner({0.0, 0.34});
+  ShieldedPolicy shielded(inner, s->robot, s->lidar, s->sim.dt, on());
+  Observation obs = open_observation(*s, 2.0, 0.0);
+  obs.ranges[4] = obs.ranges[5] = 0.14;
+  const Action a = shielded.act(obs);
+  EXPECT_LT(a.v, 0.34);
+  EXPECT_DOUBLE_EQ(inner.executed_.v, a.v);
+  EXPECT_EQ(shielded.episode_interventions(), 1);
+  shielded.reset();
+  EXPECT_EQ(shielded.episode_interventions(), 0);
+  EXPECT_EQ(shielded.name(), "constant");
+}
+
+TEST(ShieldedPolicy, TurnsACollisionIntoAStopAgainstAWall) {
+  const auto s = wide_scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 3.0, yaw: 0.0}}]");
+  Constant straight({0.0, 0.34});
+  EXPECT_EQ(roll_out(s, straight).trajectory.outcome, Outcome::kCollision);
+  ShieldedPolicy shielded(straight, s->robot, s->lidar, s->sim.dt, on());
+  const auto r = roll_out(s, shielded);
+  EXPECT_EQ(r.trajectory.outcome, Outcome::kTimeout);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_GT(shielded.episode_interventions(), 0);
+}
+
+// Random commands among circles, boxes and a polygon seen by a 360-beam scan: without the shield
+// they collide; with it no episode may end in a collision (contact, or a reading below the
+// paper's c_o = 0.13 m, which the default margin keeps), and the robot stays off every surface.
+TEST(ShieldedPolicy, RandomCommandsNeverCollideWithStaticObstacles) {
+  const auto s = wide_scene(
+      "[{circle: {x: 0.0, y: 0.3, radius: 0.15}}, {circle: {x: -0.4, y: -0.6, radius: 0.1}},"
+      " {circle: {x: 0.8, y: -0.2, radius: 0.25}}, {box: {x: 0.3, y: 1.0, width: 0.8, height: 0.2,"
+      " yaw: 0.6}}, {polygon: {points: [[-1.2, 0.8], [-0.6, 0.9], [-0.9, 1.4]]}}]",
+      "sim: {dt: 0.1}\nmax_steps: 300\n");
+  int unshielded_collisions = 0, interventions = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Wild raw(s->robot, seed);
+    unshielded_collisions += roll_out(s, raw).trajectory.outcome == Outcome::kCollision;
+    Wild inner(s->robot, seed);
+    ShieldedPolicy shielded(inner, s->robot, s->lidar, s->sim.dt, on());
+    const auto r = roll_out(s, shielded);
+    EXPECT_NE(r.trajectory.outcome, Outcome::kCollision)
+        << "seed " << seed << " at " << r.trajectory.poses.back().x << ", "
+        << r.trajectory.poses.back().y << " step " << r.trajectory.steps();
+    EXPECT_GT(r.min_clearance, 0.0) << "seed " << seed;
+    interventions += shielded.episode_interventions();
+  }
+  EXPECT_GE(unshielded_collisions, 6);
+  EXPECT_GT(interventions, 0);
+}
+
+}  // namespace
+}  // namespace sacnav
