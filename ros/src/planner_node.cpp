@@ -292,10 +292,10 @@ class PlannerNode {
     const int n = std::snprintf(
         line, sizeof line,
         "state=%s goal_reached=%d stale_input=%d stale_scan=%d stale_odom=%d collision_risk=%d "
-        "goal_distance=%.3f min_range=%.3f v=%.3f omega=%.3f",
+        "shielded=%d goal_distance=%.3f min_range=%.3f v=%.3f omega=%.3f",
         control_state_name(out.state), out.state == ControlState::kGoalReached,
         out.stale_scan || out.stale_odom, out.stale_scan, out.stale_odom, out.collision_risk,
-        out.goal_distance, out.min_range, out.command.v, out.command.omega);
+        out.shielded, out.goal_distance, out.min_range, out.command.v, out.command.omega);
     status_msg_.data.assign(line, static_cast<std::size_t>(std::max(0, n)));
     status_pub_.publish(status_msg_);
     record_path(now);

@@ -55,7 +55,8 @@ void check_policy_sensor(const Policy& policy, const LidarConfig& lidar,
 ControlCore::ControlCore(const PlannerNodeConfig& config, Policy& policy)
     : config_(config),
       policy_(policy),
-      converter_(SectorLayout::from_lidar(config.lidar, config.sector_half_width_deg)) {
+      converter_(SectorLayout::from_lidar(config.lidar, config.sector_half_width_deg)),
+      shield_(config.robot, config.lidar, 1.0 / config.control_rate, config.shield) {
   check_policy_sensor(policy, config.lidar, "planner node");
   const int sectors = converter_.layout().sectors;
   observation_.ranges.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
@@ -175,6 +176,13 @@ ControlOutput ControlCore::tick(double now) {
   if (!std::isfinite(out.command.omega) || !std::isfinite(out.command.v)) {
     return stop(out, ControlState::kInvalidCommand);
   }
+  // The shield reads the sectors the policy reads (each the minimum of its beams).
+  if (config_.shield.enabled) {
+    const Action shielded = shield_.filter(observation_, out.command, previous_.v);
+    out.shielded = shielded.v < out.command.v;
+    out.command = shielded;
+  }
+  policy_.executed(out.command);
   out.state = ControlState::kDriving;
   previous_ = out.command;
   return out;

@@ -44,6 +44,7 @@ void validate_planner_node_config(const PlannerNodeConfig& c, const std::string&
   if (!c.policy.empty() && !c.planner.empty()) {
     reject(source, "planner", "'" + c.planner + "'", "give either 'policy' or 'planner', not both");
   }
+  validate_safety_shield_config(c.shield, source);
   require_topic(source, "scan_topic", c.scan_topic);
   require_topic(source, "odom_topic", c.odom_topic);
   require_topic(source, "goal_topic", c.goal_topic);

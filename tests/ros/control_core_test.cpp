@@ -115,6 +115,42 @@ TEST_F(ControlCoreTest, AccelerationLimitsUseTheControlPeriod) {
   EXPECT_NEAR(core.tick(0.2).command.v, 0.10, 1e-9);
 }
 
+TEST_F(ControlCoreTest, ShieldLowersSpeedBeforeAnObstacleAndTellsThePolicy) {
+  class Recording final : public Policy {
+   public:
+    Action act(const Observation&) override { return {0.0, 0.34}; }
+    void executed(const Action& command) override { sent = command; }
+    std::string name() const override { return "recording"; }
+    Action sent{-1.0, -1.0};
+  };
+  for (int k = 160; k <= 200; ++k) ranges_[k] = 0.2f;  // an obstacle 0.2 m ahead
+  for (const bool enabled : {false, true}) {
+    PlannerNodeConfig config;
+    config.shield.enabled = enabled;
+    Recording policy;
+    ControlCore core(config, policy);
+    ASSERT_EQ(core.on_scan(scan_, 0.0, 0.0), ScanCheck::kOk);
+    core.on_odom({}, 0.0);
+    core.set_goal({2.0, 0.0});
+    const ControlOutput out = core.tick(0.1);
+    ASSERT_EQ(out.state, ControlState::kDriving);
+    EXPECT_EQ(out.shielded, enabled);
+    // 0.2 m ahead, the 0.145 m the default margin keeps: at most 0.055 m in the 0.3 s horizon.
+    if (enabled) EXPECT_LE(out.command.v * 0.3, 0.055 + 1e-3);
+    if (!enabled) EXPECT_DOUBLE_EQ(out.command.v, 0.34);
+    EXPECT_DOUBLE_EQ(policy.sent.v, out.command.v);
+  }
+  PlannerNodeConfig bad;
+  bad.planner = "dwa";
+  bad.shield.horizon = -1.0;
+  try {
+    validate_planner_node_config(bad, "node.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shield.horizon"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ControlCoreTest, NonFiniteCommandsAreNeverPublished) {
   feed(0.0);
   core_.set_goal({2.0, 0.0});

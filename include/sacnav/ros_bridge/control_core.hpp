@@ -7,6 +7,7 @@
 
 #include "sacnav/env/plan_follower.hpp"
 #include "sacnav/env/policy.hpp"
+#include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/ros_bridge/node_config.hpp"
 #include "sacnav/ros_bridge/scan_converter.hpp"
 
@@ -31,6 +32,7 @@ struct ControlOutput {
   bool stale_scan{true};
   bool stale_odom{true};
   bool collision_risk{false};  ///< min_range is below collision_risk_distance
+  bool shielded{false};        ///< the safety shield lowered the policy's v (shield.enabled)
   double goal_distance{-1.0};  ///< metres, -1 without goal or odometry
   /// metres, smallest reading in the policy's field of view (ScanConverter::convert's `nearest`:
   /// every beam within half a sector spacing of a sector centre, even with narrow sectors), -1
@@ -97,6 +99,7 @@ class ControlCore {
   bool shutdown_{false};
   Action previous_;  // last command, for acceleration limits
   PlanFollower plan_;
+  SafetyShield shield_;  // used with config_.shield.enabled
 };
 
 }  // namespace sacnav

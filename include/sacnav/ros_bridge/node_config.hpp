@@ -7,6 +7,7 @@
 
 #include "sacnav/core/config.hpp"
 #include "sacnav/env/nav_env.hpp"
+#include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/sim/scenario.hpp"
 
 namespace sacnav {
@@ -51,8 +52,9 @@ struct PlannerNodeConfig {
   double transform_timeout{0.2};              ///< seconds to wait for a goal or laser transform
   double sector_half_width_deg{0.0};  ///< degrees; 0 = half the spacing of the training beams
   SafetyConfig safety;
-  RobotConfig robot;  ///< velocity (and acceleration) limits every command is clamped to
-  LidarConfig lidar;  ///< the training sensor: sector count, angles, range cap
+  SafetyShieldConfig shield;  ///< collision monitor after the policy (off by default)
+  RobotConfig robot;          ///< velocity (and acceleration) limits every command is clamped to
+  LidarConfig lidar;          ///< the training sensor: sector count, angles, range cap
 
   void visit(FieldVisitor& v) {
     v.field("policy", policy);
@@ -75,6 +77,7 @@ struct PlannerNodeConfig {
     v.field("transform_timeout", transform_timeout, "s");
     v.field("sector_half_width_deg", sector_half_width_deg, "deg (0 = half the beam spacing)");
     v.section("safety", safety);
+    v.section("shield", shield);
     v.section("robot", robot);
     v.section("lidar", lidar);
   }
