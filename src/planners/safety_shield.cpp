@@ -28,6 +28,12 @@ void validate_safety_shield_config(const SafetyShieldConfig& c, const std::strin
   if (c.speed_samples < 1 || c.speed_samples > 1000) {
     bad("speed_samples", "must be in [1, 1000]", c.speed_samples);
   }
+  if (c.steer_samples < 0 || c.steer_samples > 1000) {
+    bad("steer_samples", "must be in [0, 1000]", c.steer_samples);
+  }
+  if (!(c.steer_weight >= 0.0 && c.steer_weight <= 1e6)) {
+    bad("steer_weight", "must be in [0, 1e6]", c.steer_weight);
+  }
 }
 
 SafetyShield::SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, double dt,
@@ -75,13 +81,13 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
     throw InputError("safety shield: expected " + std::to_string(beam_cos_.size()) +
                      " range readings, got " + std::to_string(obs.ranges.size()));
   }
+  hits_ = 0;
   if (!(command.v > 0.0)) return command;
   // Hit points that any checked arc can come near (the longest arc is the command's own).
   double reach = command.v * std::max(config_.horizon, dt_) + robot_.radius + config_.margin;
   if (robot_.max_linear_accel > 0.0) {
     reach += command.v * command.v / (2.0 * robot_.max_linear_accel);
   }
-  hits_ = 0;
   double now = std::numeric_limits<double>::infinity();  // centre to the nearest hit point
   for (std::size_t k = 0; k < beam_cos_.size(); ++k) {
     const double r = obs.ranges[k];
@@ -91,23 +97,46 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
     ++hits_;
     now = std::min(now, r);
   }
-  if (hits_ == 0) return command;
   // Keep the margin; where the robot is already closer, do not get closer still.
-  const double required = std::min(robot_.radius + config_.margin, now) - 1e-9;
+  required_ = std::min(robot_.radius + config_.margin, now) - 1e-9;
   // The slowest v the robot can reach within this step.
   const double floor_v = robot_.max_linear_accel > 0.0
                              ? std::max(0.0, current_v - robot_.max_linear_accel * dt_)
                              : 0.0;
+  if (safe(command.omega, command.v)) return command;
+  ++interventions_;
+  // Candidates: speeds from the command's down to the floor, at the command's omega and, with
+  // steer_samples, at evenly spaced turn rates; the cheapest safe one wins (ties: the first).
   const int n = config_.speed_samples;
-  for (int k = 0; k <= n; ++k) {
-    const double v = command.v * (n - k) / n;
-    if (v <= floor_v || arc_clearance(command.omega, v) >= required) {
-      if (k > 0) ++interventions_;
-      return {command.omega, std::max(v, std::min(floor_v, command.v))};
+  const double omega_range = robot_.omega_max - robot_.omega_min;
+  Action best{command.omega, std::min(floor_v, command.v)};
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int j = -1; j < config_.steer_samples; ++j) {
+    const double omega =
+        j < 0 ? command.omega
+              : robot_.omega_min +
+                    (config_.steer_samples == 1 ? 0.5 : j / (config_.steer_samples - 1.0)) *
+                        omega_range;
+    const double turn = omega_range > 0.0 ? (omega - command.omega) / omega_range : 0.0;
+    const double turn_cost = config_.steer_weight * turn * turn;
+    if (turn_cost >= best_cost) continue;
+    for (int k = 0; k <= n; ++k) {
+      const double v = std::max(command.v * (n - k) / n, std::min(floor_v, command.v));
+      const double slow = robot_.v_max > 0.0 ? (command.v - v) / robot_.v_max : 0.0;
+      const double cost = slow * slow + turn_cost;
+      if (cost >= best_cost) break;  // slower only costs more
+      if (v <= floor_v || safe(omega, v)) {
+        best = {omega, v};
+        best_cost = cost;
+        break;  // the fastest safe v at this omega
+      }
     }
   }
-  SACNAV_DEMAND(false);  // k = n gives v = 0 <= floor_v
-  return command;
+  return best;
+}
+
+bool SafetyShield::safe(double omega, double v) const {
+  return hits_ == 0 || !(v > 0.0) || arc_clearance(omega, v) >= required_;
 }
 
 ShieldedPolicy::ShieldedPolicy(Policy& inner, const RobotConfig& robot, const LidarConfig& lidar,

@@ -101,6 +101,30 @@ TEST(SafetyShield, LetsTheRobotMoveAwayFromAPointInsideTheMargin) {
   EXPECT_LT(shield.filter(obs, {0.0, 0.3}).v, 0.3);
 }
 
+TEST(SafetyShield, SteeringSlidesPastAnObstacleInsteadOfStopping) {
+  const auto s = planner_scene("[]");
+  SafetyShieldConfig steer = on();
+  steer.steer_samples = 21;
+  steer.steer_weight = 0.2;  // turning is cheap against slowing down
+  SafetyShield slowing(s->robot, s->lidar, s->sim.dt, on());
+  SafetyShield sliding(s->robot, s->lidar, s->sim.dt, steer);
+  Observation obs = open_observation(*s, 2.0, 0.0);
+  obs.ranges[5] = obs.ranges[6] = 0.2;  // points 10 and 30 deg to the left, 0.2 m away
+  const Action slow = slowing.filter(obs, {0.0, 0.34});
+  const Action slide = sliding.filter(obs, {0.0, 0.34});
+  EXPECT_LT(slow.v, 0.2);
+  EXPECT_DOUBLE_EQ(slow.omega, 0.0);
+  EXPECT_GT(slide.v, slow.v);
+  EXPECT_LT(slide.omega, 0.0);  // away from the points, to the right
+  EXPECT_TRUE(sliding.safe(slide.omega, slide.v));
+  EXPECT_FALSE(sliding.safe(0.0, 0.34));
+  // A safe command passes unchanged.
+  const Action open = sliding.filter(open_observation(*s, 2.0, 0.0), {0.4, 0.3});
+  EXPECT_DOUBLE_EQ(open.omega, 0.4);
+  EXPECT_DOUBLE_EQ(open.v, 0.3);
+  EXPECT_EQ(sliding.interventions(), 1);
+}
+
 TEST(SafetyShield, NeverRaisesSpeedNorChangesTheTurnRate) {
   const auto s = planner_scene("[]");
   SafetyShield shield(s->robot, s->lidar, s->sim.dt, on(0.5, 0.05));
@@ -140,8 +164,9 @@ TEST(SafetyShield, RefusesAReadingCountThatIsNotTheSensors) {
 }
 
 TEST(SafetyShield, ConfigErrorsNameTheKey) {
-  for (const char* text : {"horizon: 0.0", "horizon: .nan", "margin: 0.001", "margin: 2.0",
-                           "speed_samples: 0", "enabled: maybe"}) {
+  for (const char* text :
+       {"horizon: 0.0", "horizon: .nan", "margin: 0.001", "margin: 2.0", "speed_samples: 0",
+        "enabled: maybe", "steer_samples: -1", "steer_weight: -1"}) {
     try {
       const auto c = config_from_yaml_text<SafetyShieldConfig>(text, "shield.yaml");
       validate_safety_shield_config(c, "shield.yaml");
@@ -194,7 +219,9 @@ TEST(ShieldedPolicy, RandomCommandsNeverCollideWithStaticObstacles) {
     Wild raw(s->robot, seed);
     unshielded_collisions += roll_out(s, raw).trajectory.outcome == Outcome::kCollision;
     Wild inner(s->robot, seed);
-    ShieldedPolicy shielded(inner, s->robot, s->lidar, s->sim.dt, on());
+    SafetyShieldConfig c = on();
+    c.steer_samples = seed % 2 == 0 ? 15 : 0;  // both modes
+    ShieldedPolicy shielded(inner, s->robot, s->lidar, s->sim.dt, c);
     const auto r = roll_out(s, shielded);
     EXPECT_NE(r.trajectory.outcome, Outcome::kCollision)
         << "seed " << seed << " at " << r.trajectory.poses.back().x << ", "

@@ -2,10 +2,13 @@
 // Safety shield: a collision monitor between any policy and the robot, as deployed stacks put one
 // after the local planner (Nav2's collision_monitor, "approach" model; shielded RL, Alshiekh et
 // al. 2018). Each control step it forward-simulates the proposed (omega, v) as an arc against the
-// current scan's hit points and lowers v to the largest value that keeps the robot disc
-// `margin` clear of every point for `horizon` seconds (braking at the robot's acceleration limit
-// where it has one). It never changes omega and never raises v: turning in place is always free
-// for a disc robot, so the shield cannot make a command less safe, only slower. It sees what the
+// current scan's hit points. A command whose arc keeps the robot disc `margin` clear of every
+// point for `horizon` seconds (braking at the robot's acceleration limit where it has one) passes
+// unchanged. Otherwise the shield sends the safe command nearest to it: with steer_samples = 0
+// the same omega at the largest safe v (a pure speed limit); with steer_samples > 0 also other
+// turn rates, minimising ((v - v') / v_max)^2 + steer_weight ((omega - omega') / omega range)^2,
+// so the robot slides past a corner instead of stopping at it. v = 0 (turning in place) is always
+// safe for a disc robot, so a safe command always exists and v is never raised. It sees what the
 // scan sees: obstacles between beams, behind the scan or moving are not modelled.
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
@@ -22,13 +25,17 @@ struct SafetyShieldConfig {
   /// Metres kept between the robot disc and every hit point. The default keeps the centre
   /// 0.145 m from every point, beyond the paper's collision reading c_o = 0.13 m.
   double margin{0.04};
-  int speed_samples{8};  ///< v candidates from the command down to 0 (>= 1)
+  int speed_samples{8};      ///< v candidates from the command down to 0 (>= 1)
+  int steer_samples{0};      ///< other omega candidates over the robot's range (0: keep omega)
+  double steer_weight{1.0};  ///< cost of a full-range omega change relative to stopping
 
   void visit(FieldVisitor& v) {
     v.field("enabled", enabled);
     v.field("horizon", horizon, "s");
     v.field("margin", margin, "m");
     v.field("speed_samples", speed_samples, "count");
+    v.field("steer_samples", steer_samples, "count");
+    v.field("steer_weight", steer_weight, "cost weight");
   }
 };
 /// Throws InputError naming `source` and the key (shield.<key>) for out-of-range values.
@@ -39,12 +46,14 @@ class SafetyShield {
   /// `lidar` is the sensor whose readings filter() gets; `dt` the control period (s).
   SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, double dt,
                SafetyShieldConfig config);
-  /// The command to send: `command` with v lowered where needed. `current_v` is the robot's
-  /// velocity now (m/s; it matters only with an acceleration limit). Throws InputError when the
-  /// reading count differs from the lidar's. No allocation.
+  /// The command to send: `command`, or the nearest safe command (above) where it is not safe.
+  /// `current_v` is the robot's velocity now (m/s; it matters only with an acceleration limit).
+  /// Throws InputError when the reading count differs from the lidar's. No allocation.
   Action filter(const Observation& obs, Action command, double current_v = 0.0);
-  /// Steps since construction at which filter() lowered v.
+  /// Steps since construction at which filter() changed the command.
   long interventions() const { return interventions_; }
+  /// True if (omega, v) keeps the clearance over the horizon against the last filter()'s scan.
+  bool safe(double omega, double v) const;
 
  private:
   /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
@@ -57,6 +66,7 @@ class SafetyShield {
   std::vector<double> beam_cos_, beam_sin_;
   std::vector<double> hit_x_, hit_y_;  ///< hit points of the current scan, robot frame
   int hits_{0};
+  double required_{0.0};  ///< metres, centre to every hit point, for the last filter()
   long interventions_{0};
 };
 
@@ -71,7 +81,7 @@ class ShieldedPolicy : public Policy {
   Action act(const Observation& obs) override;
   std::string name() const override { return inner_.name(); }
   bool required_lidar(LidarConfig& lidar) const override { return inner_.required_lidar(lidar); }
-  /// Steps since the last reset() at which the shield lowered v.
+  /// Steps since the last reset() at which the shield changed the command.
   int episode_interventions() const { return episode_interventions_; }
 
  private:
