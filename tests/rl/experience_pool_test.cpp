@@ -207,7 +207,8 @@ TEST(PoolController, DrivesPrioritizedReplayWithoutLosingConsistency) {
       ASSERT_EQ(per.priority(s), 0.0);
     }
   }
-  EXPECT_NEAR(per.total_priority(), live, 1e-9 * live);
+  // Up to the float rounding of the sum tree's 16-leaf group sums.
+  EXPECT_NEAR(per.total_priority(), live, 1e-6 * live);
 }
 
 }  // namespace

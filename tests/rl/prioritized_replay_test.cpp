@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace {
 
 constexpr int kObs = 2;
 constexpr int kAct = 1;
+// The sum tree adds each group of 16 leaves (and level 1) in single precision: its total is the
+// exact sum of the live priorities up to float rounding of those partial sums.
+constexpr double kSumTolerance = 1e-6;
 
 std::int64_t add_tagged(PrioritizedReplay& per, int id) {
   const float obs[kObs] = {float(id), 0.0f};
@@ -170,7 +174,7 @@ TEST(PrioritizedReplay, ShrinkEvictsSlotsThatAreNeverSampledAgain) {
     set_delta(per, slot, float(rng.uniform() * 10.0));
   }
   EXPECT_EQ(per.set_capacity(30), 70);
-  EXPECT_NEAR(per.total_priority(), live_sum(per), 1e-12 * per.total_priority());
+  EXPECT_NEAR(per.total_priority(), live_sum(per), kSumTolerance * per.total_priority());
   Batch batch(64, kObs, kAct);
   for (int b = 0; b < 300; ++b) {
     per.sample(batch, 0.5, rng);
@@ -182,7 +186,7 @@ TEST(PrioritizedReplay, ShrinkEvictsSlotsThatAreNeverSampledAgain) {
   // At the small capacity the ring keeps evicting: the evicted slot's priority drops to 0.
   for (int id = 100; id < 150; ++id) add_tagged(per, id);
   EXPECT_EQ(buffer.size(), 30);
-  EXPECT_NEAR(per.total_priority(), live_sum(per), 1e-12 * per.total_priority());
+  EXPECT_NEAR(per.total_priority(), live_sum(per), kSumTolerance * per.total_priority());
   // Growing loses nothing: the same 30 rows stay live with their priorities.
   std::vector<double> before(100);
   for (std::int64_t s = 0; s < 100; ++s) before[std::size_t(s)] = per.priority(s);
@@ -190,7 +194,7 @@ TEST(PrioritizedReplay, ShrinkEvictsSlotsThatAreNeverSampledAgain) {
   for (std::int64_t s = 0; s < 100; ++s) EXPECT_EQ(per.priority(s), before[std::size_t(s)]);
   for (int id = 150; id < 220; ++id) add_tagged(per, id);
   EXPECT_EQ(buffer.size(), 100);
-  EXPECT_NEAR(per.total_priority(), live_sum(per), 1e-12 * per.total_priority());
+  EXPECT_NEAR(per.total_priority(), live_sum(per), kSumTolerance * per.total_priority());
   // Every row 120..219 is live, including the ones kept across the growth.
   std::set<int> tags;
   for (std::int64_t s = 0; s < 100; ++s) tags.insert(int(buffer.row(s)[0]));
@@ -302,6 +306,33 @@ TEST(PrioritizedReplay, SaveLoadRoundTrip) {
   }
 }
 
+// Format 1 stores priorities as doubles, and checkpoints written before the float sum tree may
+// hold doubles that are not floats (an initial_max_priority such as 0.3): they load, rounded to
+// the nearest float, the maximum with them, so no priority exceeds it.
+TEST(PrioritizedReplay, LoadsDoublePrioritiesOfEarlierCheckpoints) {
+  ReplayBuffer buffer(kObs, kAct, 8);
+  PrioritizedReplay per(buffer, PerConfig{});
+  for (int id = 0; id < 3; ++id) add_tagged(per, id);
+  std::vector<char> bytes;
+  per.save(bytes);
+  // Header: magic (8), version (4), max capacity, size, total added, max priority (8 each).
+  const double max_priority = 0.3, priorities[3] = {0.3, 0.1, 1e-300};
+  ASSERT_EQ(bytes.size(), 8 + 4 + 4 * 8 + 3 * 8u);
+  std::memcpy(bytes.data() + 8 + 4 + 3 * 8, &max_priority, 8);
+  std::memcpy(bytes.data() + 8 + 4 + 4 * 8, priorities, sizeof(priorities));
+  per.load(bytes.data(), bytes.size(), "old/per.bin");
+  EXPECT_EQ(per.max_priority(), double(0.3f));
+  EXPECT_EQ(per.priority(buffer.oldest_slot()), double(0.3f));
+  EXPECT_EQ(per.priority((buffer.oldest_slot() + 1) % 8), double(0.1f));
+  // Below the smallest float: still positive, still sampleable.
+  EXPECT_GT(per.priority((buffer.oldest_slot() + 2) % 8), 0.0);
+  EXPECT_NEAR(per.total_priority(), double(0.3f) + double(0.1f), 1e-7);
+  // A maximum no float can hold is refused.
+  const double huge = 1e300;
+  std::memcpy(bytes.data() + 8 + 4 + 3 * 8, &huge, 8);
+  EXPECT_THROW(per.load(bytes.data(), bytes.size(), "old/per.bin"), InputError);
+}
+
 TEST(PrioritizedReplay, RejectsBadConfig) {
   ReplayBuffer buffer(kObs, kAct, 4);
   PerConfig bad;
@@ -309,6 +340,9 @@ TEST(PrioritizedReplay, RejectsBadConfig) {
   EXPECT_THROW(PrioritizedReplay(buffer, bad), InputError);
   bad = PerConfig{};
   bad.epsilon = 0.0;
+  EXPECT_THROW(validate_per_config(bad, "f.yaml"), InputError);
+  bad = PerConfig{};
+  bad.initial_max_priority = 1e39;  // priorities are stored as floats
   EXPECT_THROW(validate_per_config(bad, "f.yaml"), InputError);
   bad = PerConfig{};
   bad.beta_start = -0.1;

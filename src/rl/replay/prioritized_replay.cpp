@@ -33,8 +33,10 @@ void validate_per_config(const PerConfig& c, const std::string& source) {
   if (!(c.epsilon > 0.0 && std::isfinite(c.epsilon))) {
     bad_field(source, "replay.per.epsilon", c.epsilon, "expected > 0");
   }
-  if (!(c.initial_max_priority > 0.0 && std::isfinite(c.initial_max_priority))) {
-    bad_field(source, "replay.per.initial_max_priority", c.initial_max_priority, "expected > 0");
+  if (!(c.initial_max_priority > 0.0 &&
+        c.initial_max_priority <= std::numeric_limits<float>::max())) {
+    bad_field(source, "replay.per.initial_max_priority", c.initial_max_priority,
+              "expected > 0 and finite in single precision");
   }
   if (c.weight_normalization != "batch_max" && c.weight_normalization != "global_min") {
     throw InputError(
@@ -98,7 +100,8 @@ PrioritizedReplay::PrioritizedReplay(ReplayBuffer& buffer, const PerConfig& conf
       config_(config),
       tree_((validate_per_config(config, "per"), buffer.max_capacity()),
             config.weight_normalization == "global_min"),
-      max_priority_(config.initial_max_priority),
+      // Priorities are stored as floats: the maximum is kept as the float the tree holds.
+      max_priority_(static_cast<float>(config.initial_max_priority)),
       synced_added_(buffer.total_added()) {
   for (std::int64_t k = 0; k < buffer_.size(); ++k) {
     tree_.set_leaf_only((buffer_.oldest_slot() + k) % buffer_.max_capacity(), max_priority_);
@@ -289,7 +292,7 @@ void PrioritizedReplay::load(const char* data, std::size_t length, const std::st
                      std::string(length < expected ? "truncated" : "has trailing bytes") + ": " +
                      std::to_string(expected) + " bytes expected, found " + std::to_string(length));
   }
-  if (!(max_priority > 0.0 && std::isfinite(max_priority))) {
+  if (!(max_priority > 0.0 && max_priority <= std::numeric_limits<float>::max())) {
     throw InputError(source + ": prioritized replay max priority is invalid");
   }
   std::vector<double> priorities(static_cast<std::size_t>(size));
@@ -306,7 +309,10 @@ void PrioritizedReplay::load(const char* data, std::size_t length, const std::st
                         priorities[static_cast<std::size_t>(k)]);
   }
   tree_.rebuild();
-  max_priority_ = max_priority;
+  // Format 1 stores doubles; the tree keeps floats (older checkpoints' priorities were floats
+  // already, except initial_max_priority values that are not; those round to the nearest float,
+  // and so does the maximum, which keeps every priority <= the maximum).
+  max_priority_ = static_cast<float>(max_priority);
   synced_added_ = buffer_.total_added();
 }
 

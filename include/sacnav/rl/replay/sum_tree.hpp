@@ -1,12 +1,24 @@
 #pragma once
 // Sum tree (and optional min tree) over a fixed number of non-negative leaf priorities, for
-// proportional prioritized replay. The tree is 8-ary: the 8 children of a node are contiguous
-// (one 64-byte cache line of doubles), so a 1M-leaf tree is 7 levels deep and a search or update
-// touches one cache line per level. Storage is allocated once in the constructor.
+// proportional prioritized replay. The tree is 16-ary, so a 1M-leaf tree has 5 levels above the
+// leaves (an 8-ary one has 7). Storage is allocated once in the constructor.
 //
-// Every internal node is recomputed from its children on each update (never adjusted by a
-// delta), so the internal nodes, and the total, are always exactly the value a rebuild from the
-// leaves gives: no floating-point drift accumulates however many updates are made.
+// Layout, chosen so that a search is one cache line of comparisons per level:
+//   - leaves: single-precision floats (a priority is a float: PrioritizedReplay computes it with
+//     powf), 16 to a 64-byte line;
+//   - each internal level: the node values (double) and, beside them, the inclusive prefix sums of
+//     each group of 16 siblings (double). A search only compares the remaining mass with the 16
+//     stored prefix sums of a group (no additions); at the leaves it forms the 16 prefix sums of
+//     one line of floats.
+// A node is always recomputed from its children (never adjusted by a delta), so the tree is a
+// pure function of its leaves: no drift however many updates are made.
+//
+// Rounding: the sum of a group of 16 leaves is formed in single precision (so a leaf group's
+// mass in the tree is exactly the float prefix the search uses), and the mass inside a leaf group
+// is rounded to float before the leaf comparison. The boundaries between leaves of one group are
+// therefore exact up to float rounding of that group's sum (relative 2^-24 of a 16-leaf sum);
+// everything above the leaves is double, as before. docs/BENCHMARKS.md (replay) and
+// tests/rl/sum_tree_test.cpp compare the distribution with the earlier 8-ary double tree.
 #include <cstdint>
 #include <vector>
 
@@ -14,7 +26,7 @@ namespace sacnav {
 
 class SumTree {
  public:
-  static constexpr int kBranching = 8;
+  static constexpr int kBranching = 16;
 
   /// `leaves` >= 1 priorities, all 0. With `track_min`, also maintains the smallest positive leaf
   /// (zero leaves count as absent).
@@ -23,17 +35,17 @@ class SumTree {
   std::int64_t leaves() const { return leaves_; }
   bool tracks_min() const { return track_min_; }
 
-  /// Sets one leaf (priority finite and >= 0; 0 means "never sampled"). O(log N).
+  /// Sets one leaf (priority finite and >= 0, stored rounded to float, which must stay finite;
+  /// 0 means "never sampled"). O(log N).
   void set(std::int64_t leaf, double priority);
   /// set() for `count` leaves: the leaves are written first, then each ancestor is recomputed
   /// once per run of consecutive leaves sharing it (sorted leaves, as stratified sampling gives,
   /// share most of the upper levels). Same tree as calling set() in order. No allocation.
   void set_many(const std::int64_t* leaves, const double* priorities, int count);
-  double get(std::int64_t leaf) const {
-    return sums_[offsets_[0] + static_cast<std::size_t>(leaf)];
-  }
+  /// The stored (float) priority of a leaf.
+  double get(std::int64_t leaf) const { return leaf_[static_cast<std::size_t>(leaf)]; }
   /// Sum of all leaves.
-  double total() const { return sums_[root_]; }
+  double total() const { return total_; }
   /// Smallest positive leaf, +infinity if every leaf is 0. Needs track_min.
   double min_positive() const;
 
@@ -44,11 +56,10 @@ class SumTree {
 
   /// find() for `count` masses at once, writing the leaves to `out`. The descents run level by
   /// level over groups of samples with the next level's nodes prefetched, so the cache misses of
-  /// independent descents overlap (several times faster than calling find() in a loop on a tree
-  /// larger than the cache). Same results as find(). No allocation.
+  /// independent descents overlap. Same results as find(). No allocation.
   void find_many(const double* masses, std::int64_t* out, int count) const;
 
-  /// Sum of the leaves before `leaf` (O(N / 8 * log N) worst case; for tests and checks).
+  /// Sum of the leaves before `leaf`, in the tree's own rounding (for tests and checks).
   double prefix_sum(std::int64_t leaf) const;
   /// Sets every leaf to 0.
   void clear();
@@ -57,26 +68,43 @@ class SumTree {
   /// Writes a leaf without updating its ancestors; call rebuild() before using the tree.
   void set_leaf_only(std::int64_t leaf, double priority);
 
-  /// Internal node values of level `level` (0 = leaves, padded to a multiple of 8), for tests.
-  const double* level_data(int level) const {
-    return sums_.data() + offsets_[static_cast<std::size_t>(level)];
-  }
-  std::int64_t level_size(int level) const { return sizes_[static_cast<std::size_t>(level)]; }
-  int levels() const { return static_cast<int>(sizes_.size()); }
+  /// Levels including the leaves (level 0) and the root.
+  int levels() const { return static_cast<int>(sizes_.size()) + 2; }
+  /// Nodes of `level` (0 = leaves, padded to a multiple of 16; the root level has 1).
+  std::int64_t level_size(int level) const;
+  /// Value of node `index` of `level` (leaves as stored, internal nodes as sums), for tests.
+  double node(int level, std::int64_t index) const;
 
  private:
-  void recompute_path(std::int64_t leaf);
+  // Recomputes internal node `index` of level `level` (>= 1) from its 16 children (value, min).
+  void recompute_node(int level, std::int64_t index);
+  // Recomputes the prefix sums of sibling group `group` of level `level`.
+  void recompute_group(int level, std::int64_t group);
+  void recompute_root();
+
+  // Internal levels 1 .. kSingleLevels hold floats (their groups sum at most 16^2 leaves, so
+  // float rounding stays near the leaves' own), the levels above doubles.
+  static constexpr int kSingleLevels = 1;
+  static bool single(int level) { return level <= kSingleLevels; }
+  double prefix_at(int level, std::int64_t index) const;
 
   std::int64_t leaves_;
   bool track_min_;
-  std::vector<std::size_t> offsets_;  // start of each level in sums_ (64-byte aligned)
-  std::vector<std::int64_t> sizes_;   // nodes per level (level 0: padded leaves)
-  std::size_t root_{0};               // index of the root in sums_
-  std::size_t min_shift_{0};          // the min tree's node k is sums_[k + min_shift_]
-  // All levels, leaves first, root last, from a 64-byte-aligned start so every group of 8
-  // children is one cache line; with track_min the min tree follows in the same layout (+inf for
-  // zero leaves).
-  std::vector<double> sums_;
+  // Internal level l (1 .. L, index l - 1 here) has sizes_[l - 1] nodes (a multiple of 16): its
+  // values and, beside them, the prefix sums of its groups of 16 (value_single_/prefix_single_
+  // for float levels, value_/prefix_ for double ones), all 64-byte aligned. The top level L has
+  // one group, whose sum is the root (total_).
+  std::vector<std::int64_t> sizes_;
+  std::vector<double*> value_;
+  std::vector<double*> prefix_;
+  std::vector<float*> value_single_;
+  std::vector<float*> prefix_single_;
+  std::vector<float*> min_;  // min of each internal node's positive leaves (+inf if none)
+  float* leaf_{nullptr};
+  double total_{0.0};
+  float min_root_;
+  std::vector<double> nodes_;  // the double levels
+  std::vector<float> floats_;  // leaves, the float levels, then (with track_min) the min levels
 };
 
 }  // namespace sacnav
