@@ -202,5 +202,28 @@ void BM_SumTreeFind(benchmark::State& state) {
 }
 BENCHMARK(BM_SumTreeFind);
 
+// The tree alone, as one PER batch uses it: 256 stratified (sorted) masses searched together,
+// then the 256 found leaves set to new priorities (the same tree, so the next search sees them).
+void BM_SumTreeFindManyAndSetMany(benchmark::State& state) {
+  SumTree tree(kCapacity);
+  Rng rng(11);
+  for (std::int64_t i = 0; i < kCapacity; ++i) {
+    tree.set_leaf_only(i, std::pow(-std::log(1.0 - rng.uniform()) + 1e-6, 0.6));
+  }
+  tree.rebuild();
+  std::vector<double> masses(kBatch), priorities(kBatch);
+  std::vector<std::int64_t> leaves(kBatch);
+  for (double& p : priorities) p = std::pow(rng.uniform() * 2.0 + 1e-6, 0.6);
+  for (auto _ : state) {
+    const double segment = tree.total() / kBatch;
+    for (int r = 0; r < kBatch; ++r) masses[std::size_t(r)] = (r + rng.uniform()) * segment;
+    tree.find_many(masses.data(), leaves.data(), kBatch);
+    tree.set_many(leaves.data(), priorities.data(), kBatch);
+    benchmark::DoNotOptimize(leaves.data());
+  }
+  state.SetItemsProcessed(state.iterations());  // batches
+}
+BENCHMARK(BM_SumTreeFindManyAndSetMany);
+
 }  // namespace
 }  // namespace sacnav

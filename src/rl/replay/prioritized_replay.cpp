@@ -112,10 +112,20 @@ PrioritizedReplay::PrioritizedReplay(ReplayBuffer& buffer, const PerConfig& conf
 std::int64_t PrioritizedReplay::add(const float* obs, const float* action, float reward,
                                     const float* next_obs, bool terminal) {
   SACNAV_DEMAND(buffer_.total_added() == synced_added_);
-  // The buffer evicts its oldest row when full; that slot must stop being sampled.
-  if (buffer_.size() == buffer_.capacity()) tree_.set(buffer_.oldest_slot(), 0.0);
+  // The buffer evicts its oldest row when full; that slot must stop being sampled. Both leaves
+  // go to the tree in one batched update (one leaf when the new row reuses the evicted slot).
+  std::int64_t leaves[2];
+  double priorities[2];
+  int count = 0;
+  if (buffer_.size() == buffer_.capacity()) {
+    leaves[count] = buffer_.oldest_slot();
+    priorities[count++] = 0.0;
+  }
   const std::int64_t slot = buffer_.add(obs, action, reward, next_obs, terminal);
-  tree_.set(slot, max_priority_);
+  if (count == 1 && leaves[0] == slot) count = 0;
+  leaves[count] = slot;
+  priorities[count++] = max_priority_;
+  tree_.set_many(leaves, priorities, count);
   synced_added_ = buffer_.total_added();
   return slot;
 }
@@ -155,9 +165,10 @@ void PrioritizedReplay::sample_slots(Batch& batch, double beta, Rng& rng,
     const int count = std::min(kChunk, n - first);
     for (int r = 0; r < count; ++r) masses[r] = (first + r + rng.uniform()) * segment;
     tree_.find_many(masses, &batch.slot[std::size_t(first)], count);
+    // The rows (and their stamps) are read next: start loading each chunk's rows while the next
+    // chunk is searched and the weights are computed.
+    if (prefetch_rows) buffer_.prefetch_stamps(&batch.slot[std::size_t(first)], count);
   }
-  // The rows (and their stamps) are read next: start loading them while the weights are computed.
-  if (prefetch_rows) buffer_.prefetch_stamps(batch.slot.data(), n);
   double smallest = std::numeric_limits<double>::infinity();
   for (int row = 0; row < n; ++row)
     smallest = std::min(smallest, tree_.get(batch.slot[std::size_t(row)]));
