@@ -126,3 +126,47 @@ TEST(NavTrainingEnvPlan, BadPlanSettingsNameTheKey) {
 
 }  // namespace
 }  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+// Full speed straight into the wall (start facing it, fixed pair): a collision without the
+// shield; with it the robot is held at the wall until the time limit.
+TEST(NavTrainingEnvShield, TheShieldIsPartOfTheEnvironment) {
+  EnvConfig c;
+  c.max_steps = 300;
+  const float full_ahead[2] = {0.0f, 1.0f};  // omega 0, v = v_max
+  for (const bool enabled : {false, true}) {
+    SafetyShieldConfig shield;
+    shield.enabled = enabled;
+    shield.steer_samples = 11;
+    NavTrainingEnv env({wall_world(), wall_world()}, c, 3, shield);
+    env.reset();
+    TrainingEnv::Step s;
+    int steps = 0;
+    do {
+      s = env.step(full_ahead);
+      ++steps;
+    } while (!s.terminated && !s.truncated);
+    if (!enabled) {
+      EXPECT_STREQ(s.outcome, "collision");
+    } else {
+      EXPECT_STRNE(s.outcome, "collision") << "after " << steps << " steps";
+      // Head-on, no arc forward keeps the margin: it holds the robot at the wall.
+      EXPECT_STREQ(s.outcome, "timeout");
+      EXPECT_EQ(env.env().state().v, 0.0);
+    }
+  }
+  SafetyShieldConfig tight;
+  tight.enabled = true;
+  tight.margin = 0.01;  // 0.115 m < obstacle_threshold 0.13 m
+  try {
+    NavTrainingEnv env(std::vector<std::shared_ptr<const Scenario>>{wall_world()}, c, 1, tight);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shield.margin"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sacnav

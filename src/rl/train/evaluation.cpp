@@ -30,6 +30,7 @@ PeriodicEvaluation EvaluateStep::run(const PolicyFile& file, std::string* eval_j
   eval.sampled_episodes = config_.eval_sampled;
   eval.seed = static_cast<std::int64_t>(eval_seed_ >> 1);  // non-negative
   eval.record_trajectories = false;
+  eval.shield = config_.shield;  // the policy is evaluated as it trains
   const WorldsResult result = evaluate_worlds(worlds_, policy, config_.nav, eval);
   const EvalSummary& all = result.aggregate.all;
   PeriodicEvaluation e;

@@ -33,6 +33,7 @@ void TrainConfig::visit(FieldVisitor& v) {
   v.section("replay", replay);
   v.section("worlds", worlds);
   v.section("eval_worlds", eval_worlds);
+  v.section("shield", shield);
 }
 
 namespace {
@@ -126,6 +127,7 @@ void validate_train_config(const TrainConfig& c, const std::string& source) {
     validate_replay_settings(replay, c.algo, c.sac.batch_size, source, entropy);
   }
   if (c.env == "nav") validate_env_config(c.nav, source);
+  validate_safety_shield_config(c.shield, source);
 }
 
 TrainConfig load_run_config(const std::string& out_dir) {

@@ -141,7 +141,8 @@ class Run {
       if (config_.env == "pendulum") {
         envs.push_back(std::make_unique<PendulumEnv>(seed));
       } else {
-        envs.push_back(std::make_unique<NavTrainingEnv>(worlds_, config_.nav, seed));
+        envs.push_back(
+            std::make_unique<NavTrainingEnv>(worlds_, config_.nav, seed, config_.shield));
       }
     }
     evaluate_ = std::make_unique<training::EvaluateStep>(config_, eval_seed, worlds_);

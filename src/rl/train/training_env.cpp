@@ -59,8 +59,22 @@ NavTrainingEnv::NavTrainingEnv(std::shared_ptr<const Scenario> scenario, const E
 
 NavTrainingEnv::NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worlds,
                                const EnvConfig& config, std::uint64_t seed)
-    : worlds_(std::move(worlds)), env_(worlds_.at(0), config) {
+    : NavTrainingEnv(std::move(worlds), config, seed, SafetyShieldConfig{}) {}
+
+NavTrainingEnv::NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worlds,
+                               const EnvConfig& config, std::uint64_t seed,
+                               const SafetyShieldConfig& shield)
+    : worlds_(std::move(worlds)), env_(worlds_.at(0), config), shield_config_(shield) {
   env_.rng().reseed(seed);
+  if (!shield.enabled) return;
+  for (const auto& world : worlds_) {
+    if (world->robot.radius + shield.margin < config.reward.obstacle_threshold) {
+      throw InputError("shield.margin " + std::to_string(shield.margin) + " lets the centre of " +
+                       world->name + "'s robot closer than nav.reward.obstacle_threshold " +
+                       std::to_string(config.reward.obstacle_threshold) +
+                       " m: it must be at least obstacle_threshold - radius");
+    }
+  }
 }
 
 void NavTrainingEnv::reset() {
@@ -125,6 +139,14 @@ TrainingEnv::Step NavTrainingEnv::step(const float* action) {
   Action command;
   command.omega = scale(action[0], robot.omega_min, robot.omega_max);
   command.v = scale(action[1], robot.v_min, robot.v_max);
+  if (shield_config_.enabled) {
+    std::unique_ptr<SafetyShield>& shield = shields_[&env_.scenario()];
+    if (!shield) {
+      const Scenario& s = env_.scenario();
+      shield = std::make_unique<SafetyShield>(s.robot, s.lidar, s.sim.dt, shield_config_);
+    }
+    command = shield->filter(env_.observation(), command, env_.state().v);
+  }
   const StepResult r = env_.step(command);
   Step s;
   s.reward = r.reward;

@@ -7,6 +7,7 @@
 
 #include "sacnav/core/config.hpp"
 #include "sacnav/env/nav_env.hpp"
+#include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/rl/agents/agents.hpp"
 #include "sacnav/rl/replay/replay_settings.hpp"
 #include "sacnav/worlds/generator.hpp"
@@ -86,6 +87,10 @@ struct TrainConfig : AgentSections {
   EnvConfig nav;              ///< environment settings (env nav)
   ReplaySettings replay;      ///< PER, TD priority, experience pool (sacnav/rl/replay/...)
   WorldsConfig worlds;        ///< more training worlds (env nav)
+  /// Safety shield between the policy and the robot in training, as part of the environment
+  /// (the stored action is the policy's; the executed one is the shield's), in the periodic
+  /// evaluations too. Off by default (sacnav/planners/safety_shield.hpp, docs/ALGORITHMS.md).
+  SafetyShieldConfig shield;
   EvalWorldsConfig eval_worlds;  ///< held-out validation worlds for periodic evaluations
 
   void visit(FieldVisitor& v);

@@ -9,6 +9,7 @@
 #include "sacnav/core/rng.hpp"
 #include "sacnav/env/nav_env.hpp"
 #include "sacnav/eval/shortest_path.hpp"
+#include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/train/train_config.hpp"
 
@@ -71,6 +72,11 @@ class NavTrainingEnv : public TrainingEnv {
                  std::uint64_t seed);
   NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worlds, const EnvConfig& config,
                  std::uint64_t seed);
+  /// With `shield.enabled`, every command passes the safety shield before the env steps (the
+  /// previous-command input then holds the shield's command, as on the robot). Throws InputError
+  /// naming shield.margin when it would let the centre closer than the collision reading.
+  NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worlds, const EnvConfig& config,
+                 std::uint64_t seed, const SafetyShieldConfig& shield);
   int obs_dim() const override { return env_.observation_size(); }
   int action_dim() const override { return NavEnv::kActionSize; }
   void reset() override;
@@ -86,6 +92,8 @@ class NavTrainingEnv : public TrainingEnv {
   NavEnv env_;
   // Global planners of the worlds seen so far (nav.plan_probability > 0), built on first use.
   std::map<const Scenario*, std::unique_ptr<GlobalPlanner>> planners_;
+  SafetyShieldConfig shield_config_;
+  std::map<const Scenario*, std::unique_ptr<SafetyShield>> shields_;  ///< per world, first use
 };
 
 }  // namespace sacnav
