@@ -41,6 +41,7 @@ struct EvalArgs {
   EvalConfig eval;  ///< flags given on the command line override --eval-config
   int max_steps{EnvConfig{}.max_steps};
   bool no_trajectories{false};
+  bool shield{false};
   bool pictures{false};
   bool animate{false};     ///< --animate: animated GIFs through tools/animate.py
   int animate_episode{0};  ///< --animate-episode
@@ -176,6 +177,7 @@ ResolvedConfigs resolve_configs(const EvalArgs& args) {
   if (args.sampled_option->count() > 0) c.eval.sampled_episodes = args.eval.sampled_episodes;
   if (args.seed_option->count() > 0) c.eval.seed = args.eval.seed;
   if (args.no_trajectories) c.eval.record_trajectories = false;
+  if (args.shield) c.eval.shield.enabled = true;
   if (args.plan_option->count() > 0) c.eval.global_plan = args.eval.global_plan;
   if (args.lookahead_option->count() > 0) c.eval.plan_lookahead = args.eval.plan_lookahead;
   validate_eval_config(c.eval, args.eval_config.empty() ? "command line" : args.eval_config);
@@ -397,6 +399,10 @@ void add_eval_commands(CLI::App& app) {
   eval->add_option("--planner-config", args->planner_config,
                    "YAML with apf: and dwa: sections (docs/PLANNERS.md)");
   eval->add_option("--out", args->out, "Folder for eval.json and paths.png");
+  eval->add_flag("--shield", args->shield,
+                 "safety shield after the policy: lower v where the arc would come within "
+                 "shield.margin of a scan point within shield.horizon (docs/PLANNERS.md; "
+                 "settings in --eval-config's shield: section)");
   eval->add_flag("--no-trajectories", args->no_trajectories,
                  "Leave poses/actions out of eval.json (and draw no paths)");
   eval->add_flag("--pictures", args->pictures,

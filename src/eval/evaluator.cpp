@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <utility>
 
 #include "eval/eval_json.hpp"
@@ -43,6 +44,7 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   if (config.clearance_substeps < 1) {
     fail("clearance_substeps", std::to_string(config.clearance_substeps), "must be >= 1");
   }
+  validate_safety_shield_config(config.shield, source);
 }
 
 Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
@@ -104,8 +106,9 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
   int collisions_moving = 0;
   int timeouts = 0;
   std::vector<double> steps, length, time, ratio, d_omega, d_v, jerk_v, jerk_omega, clearance, barn,
-      spl;
+      spl, shield;
   for (const EpisodeMetrics* m : episodes) {
+    shield.push_back(m->steps > 0 ? static_cast<double>(m->shield_steps) / m->steps : 0.0);
     goals += m->outcome == Outcome::kGoal;
     collisions += m->outcome == Outcome::kCollision;
     collisions_moving += m->outcome == Outcome::kCollision && m->collision_moving;
@@ -142,6 +145,9 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
   summary.min_clearance = stats(clearance);
   summary.barn_score = stats(barn);
   summary.spl = stats(spl);
+  // From a copy of the generator: the other intervals stay those of evaluations before the shield.
+  Rng copy = rng;
+  summary.shield_fraction = summarize_bootstrap(shield, confidence, resamples, copy);
   return summary;
 }
 
@@ -162,6 +168,15 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
   Rng bootstrap = master.split();
 
   const ShortestPathGraph graph(*scenario, scenario->robot.radius, 0.0);
+  if (config.shield.enabled &&
+      scenario->robot.radius + config.shield.margin < env_config.reward.obstacle_threshold) {
+    throw InputError(
+        "evaluation config: shield.margin " + std::to_string(config.shield.margin) +
+        " keeps the robot centre closer than the collision reading obstacle_threshold " +
+        std::to_string(env_config.reward.obstacle_threshold) +
+        " m; it must be at least obstacle_threshold - robot radius (" +
+        std::to_string(env_config.reward.obstacle_threshold - scenario->robot.radius) + " m)");
+  }
   std::unique_ptr<GlobalPlanner> planner;
   if (config.global_plan == "shortest") {
     planner = std::make_unique<GlobalPlanner>(*scenario, config.plan_clearance, 0.0);
@@ -176,6 +191,13 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
     EnvConfig set_config = env_config;
     set_config.start_goal = mode;
     NavEnv env(scenario, set_config);
+    // The shield reads the sensor the environment simulates.
+    std::optional<ShieldedPolicy> shielded;
+    if (config.shield.enabled) {
+      shielded.emplace(policy, env.scenario().robot, env.scenario().lidar, env.scenario().sim.dt,
+                       config.shield);
+    }
+    Policy& acting = shielded ? static_cast<Policy&>(*shielded) : policy;
     for (int k = 0; k < count; ++k) {
       EpisodeRecord record;
       record.set = set;
@@ -190,8 +212,9 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       };
       const bool planned = config.global_plan == "shortest";
       record.trajectory = run_episode(
-          env, policy, record.seed,
+          env, acting, record.seed,
           planned ? std::function<void(NavEnv&)>(follow_plan) : std::function<void(NavEnv&)>());
+      if (shielded) record.trajectory.shield_steps = shielded->episode_interventions();
       record.start = record.trajectory.poses.front();
       record.goal = record.trajectory.goal;
       reference.shortest_path_length =
@@ -252,7 +275,8 @@ json to_json(const EvalSummary& s) {
           {"mean_abs_angular_jerk", to_json(s.mean_abs_angular_jerk)},
           {"min_clearance", to_json(s.min_clearance)},
           {"barn_score", to_json(s.barn_score)},
-          {"spl", to_json(s.spl)}};
+          {"spl", to_json(s.spl)},
+          {"shield_fraction", to_json(s.shield_fraction)}};
 }
 
 json to_json(const EpisodeMetrics& m) {
@@ -271,7 +295,8 @@ json to_json(const EpisodeMetrics& m) {
           {"path_length_ratio", m.path_length_ratio},
           {"optimal_time", m.optimal_time},
           {"barn_score", m.barn_score},
-          {"spl", m.spl}};
+          {"spl", m.spl},
+          {"shield_steps", m.shield_steps}};
 }
 
 json to_json(const Trajectory& t) {
@@ -324,6 +349,11 @@ json config(const EvalConfig& c) {
           {"global_plan", c.global_plan},
           {"plan_lookahead", c.plan_lookahead},
           {"plan_clearance", c.plan_clearance},
+          {"shield",
+           {{"enabled", c.shield.enabled},
+            {"horizon", c.shield.horizon},
+            {"margin", c.shield.margin},
+            {"speed_samples", c.shield.speed_samples}}},
           {"interval_mean", "percentile bootstrap of the mean"},
           {"interval_rate", "Wilson score"}};
 }

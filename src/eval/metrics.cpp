@@ -110,6 +110,7 @@ EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajector
   m.outcome = trajectory.outcome;
   m.collision_moving = trajectory.outcome == Outcome::kCollision && trajectory.collision_moving;
   m.steps = trajectory.steps();
+  m.shield_steps = trajectory.shield_steps;
   m.path_length = trajectory_path_length(trajectory.poses);
   m.duration = trajectory.times.back();
 

@@ -227,6 +227,40 @@ TEST(Evaluate, GlobalPlanShortestLeadsAPursuitOutOfAWall) {
   EXPECT_THROW(validate_eval_config(config, "eval.yaml"), InputError);
 }
 
+TEST(Evaluate, ShieldTurnsAWallCollisionIntoATimeoutAndCountsItsSteps) {
+  const auto wall = scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 2.4}}]");
+  StraightPolicy policy(0.34);
+  EvalConfig config;
+  config.sampled_episodes = 2;
+  EnvConfig env;
+  env.max_steps = 200;
+  const EvalResult plain = evaluate(wall, policy, env, config);
+  EXPECT_EQ(plain.episodes[0].metrics.outcome, Outcome::kCollision);
+  EXPECT_EQ(plain.episodes[0].metrics.shield_steps, 0);
+  config.shield.enabled = true;
+  const EvalResult shielded = evaluate(wall, policy, env, config);
+  EXPECT_EQ(shielded.episodes[0].metrics.outcome, Outcome::kTimeout);
+  EXPECT_GT(shielded.episodes[0].metrics.shield_steps, 100);
+  EXPECT_GT(shielded.fixed.shield_fraction.mean, 0.5);
+  // The episodes' seeds and starts are those of the unshielded run.
+  for (std::size_t k = 0; k < plain.episodes.size(); ++k) {
+    EXPECT_EQ(plain.episodes[k].seed, shielded.episodes[k].seed);
+    EXPECT_DOUBLE_EQ(plain.episodes[k].start.x, shielded.episodes[k].start.x);
+  }
+  const auto j = nlohmann::json::parse(eval_result_to_json(shielded));
+  EXPECT_TRUE(j["config"]["shield"]["enabled"].get<bool>());
+  EXPECT_GT(j["episodes"][0]["metrics"]["shield_steps"].get<int>(), 100);
+  EXPECT_GT(j["summary"]["fixed"]["shield_fraction"]["mean"].get<double>(), 0.5);
+  // A margin that lets the centre come closer than the collision reading is refused.
+  config.shield.margin = 0.01;
+  try {
+    evaluate(wall, policy, env, config);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shield.margin"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EvalConfig, BadValuesAreInputErrors) {
   EvalConfig c;
   c.confidence = 1.0;

@@ -15,6 +15,10 @@ class Policy {
   /// Chooses (omega, v) from the raw observation. Must not allocate for learned policies.
   virtual Action act(const Observation& obs) = 0;
   virtual std::string name() const = 0;
+  /// Told after act() what the robot was actually sent when a layer after the policy (the
+  /// safety shield) changed the command; policies whose observation includes their previous
+  /// command use it instead of their own output.
+  virtual void executed(const Action& command) { (void)command; }
   /// A policy trained with its own sensor (beams, field of view, range) writes it to `lidar` and
   /// returns true: the evaluator then runs every scene with that sensor (the simulator can fit any
   /// lidar). False: the scene's own sensor is used.

@@ -12,6 +12,7 @@
 #include "sacnav/env/policy.hpp"
 #include "sacnav/eval/metrics.hpp"
 #include "sacnav/eval/statistics.hpp"
+#include "sacnav/planners/safety_shield.hpp"
 
 namespace sacnav {
 
@@ -26,6 +27,7 @@ struct EvalConfig {
   std::string global_plan{"none"};  ///< none, or shortest: follow the exact shortest path
   double plan_lookahead{1.0};       ///< metres along the plan to the sub-goal (global_plan)
   double plan_clearance{0.1};       ///< metres the plan keeps beyond the robot radius (if it can)
+  SafetyShieldConfig shield;        ///< collision monitor after the policy (off by default)
 
   void visit(FieldVisitor& v) {
     v.field("fixed_episodes", fixed_episodes, "count");
@@ -38,6 +40,7 @@ struct EvalConfig {
     v.choice("global_plan", global_plan, {"none", "shortest"});
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_clearance", plan_clearance, "m");
+    v.section("shield", shield);
   }
 };
 /// Throws InputError naming `source` and the field for out-of-range values.
@@ -71,9 +74,10 @@ struct EvalSummary {
   SampleSummary mean_abs_linear_jerk;   ///< m/s^3
   SampleSummary mean_abs_angular_jerk;  ///< rad/s^3
   // Over all episodes:
-  SampleSummary min_clearance;  ///< metres
-  SampleSummary barn_score;     ///< 0 for failures
-  SampleSummary spl;            ///< success weighted by path length, 0 for failures
+  SampleSummary min_clearance;    ///< metres
+  SampleSummary barn_score;       ///< 0 for failures
+  SampleSummary spl;              ///< success weighted by path length, 0 for failures
+  SampleSummary shield_fraction;  ///< steps at which the shield lowered v / steps (0 without)
 };
 
 struct EvalResult {

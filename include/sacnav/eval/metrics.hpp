@@ -21,6 +21,7 @@ struct Trajectory {
   /// poses.size() rows of obstacle_count entries; empty for static scenes.
   std::vector<Pose2> obstacle_poses;
   int obstacle_count{0};
+  int shield_steps{0};  ///< steps at which the safety shield lowered the policy's v
 
   int steps() const { return static_cast<int>(actions.size()); }
 };
@@ -54,7 +55,8 @@ struct EpisodeMetrics {
   double path_length_ratio{0.0};     ///< path_length / reference_length; NaN unless goal reached
   double optimal_time{0.0};          ///< seconds: reference_length / v_max
   double barn_score{0.0};            ///< success * OT / clip(T, 2 OT, 8 OT), in [0, 0.5]
-  double spl{0.0};  ///< success * L* / max(path_length, L*), in [0, 1] (Anderson et al. 2018)
+  double spl{0.0};      ///< success * L* / max(path_length, L*), in [0, 1] (Anderson et al. 2018)
+  int shield_steps{0};  ///< steps at which the safety shield lowered v (0 without a shield)
 };
 
 /// Length of the centre's path, metres. Each step is taken as a constant-curvature arc between

@@ -55,6 +55,8 @@ class DynamicWindowPlanner : public Policy {
   void reset() override;
   Action act(const Observation& obs) override;
   std::string name() const override { return "dwa"; }
+  /// A command changed after act() (the safety shield) is the current velocity of the window.
+  void executed(const Action& command) override { last_ = command; }
 
  private:
   void remember_scan(const Observation& obs);

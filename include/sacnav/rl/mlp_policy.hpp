@@ -74,6 +74,8 @@ class MlpPolicy : public Policy {
   std::string name() const override { return "sac-mlp"; }
   /// Forgets the observation memory (stacked scans, previous command).
   void reset() override;
+  /// The command actually sent becomes the previous command of the next observation.
+  void executed(const Action& command) override { previous_ = command; }
   /// The sensor it was trained with (version 2 files).
   bool required_lidar(LidarConfig& lidar) const override;
   const PolicyFile& file() const { return file_; }
