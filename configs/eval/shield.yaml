@@ -1,0 +1,6 @@
+# The safety shield of the generalist evaluation (docs/PLANNERS.md "Safety shield",
+# docs/GENERALIZATION.md "Safety shield"), chosen on validation worlds (runs of seed 2000 on
+# generator seeds 500000- and 700000-, never the test set): steering over 21 turn rates.
+#   sacnav eval --policy models/generalist.sacnav --eval-config configs/eval/shield.yaml ...
+#   SHIELD=configs/eval/shield.yaml tools/evaluate-generalization.sh OUT POLICY...
+shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0}
