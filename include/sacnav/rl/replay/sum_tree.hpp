@@ -3,22 +3,21 @@
 // proportional prioritized replay. The tree is 16-ary, so a 1M-leaf tree has 5 levels above the
 // leaves (an 8-ary one has 7). Storage is allocated once in the constructor.
 //
-// Layout, chosen so that a search is one cache line of comparisons per level:
+// Layout, chosen so that a search is one group of 16 comparisons per level:
 //   - leaves: single-precision floats (a priority is a float: PrioritizedReplay computes it with
 //     powf), 16 to a 64-byte line;
-//   - each internal level: the node values (double) and, beside them, the inclusive prefix sums of
-//     each group of 16 siblings (double). A search only compares the remaining mass with the 16
-//     stored prefix sums of a group (no additions); at the leaves it forms the 16 prefix sums of
-//     one line of floats.
+//   - each internal level: the node values and, beside them, the inclusive prefix sums of each
+//     group of 16 siblings; level 1 (one node per 16 leaves) in float, the levels above in
+//     double. A search only compares the remaining mass with a group's 16 stored prefix sums (no
+//     additions); at the leaves it forms the 16 prefix sums of one line of floats.
 // A node is always recomputed from its children (never adjusted by a delta), so the tree is a
 // pure function of its leaves: no drift however many updates are made.
 //
-// Rounding: the sum of a group of 16 leaves is formed in single precision (so a leaf group's
-// mass in the tree is exactly the float prefix the search uses), and the mass inside a leaf group
-// is rounded to float before the leaf comparison. The boundaries between leaves of one group are
-// therefore exact up to float rounding of that group's sum (relative 2^-24 of a 16-leaf sum);
-// everything above the leaves is double, as before. docs/BENCHMARKS.md (replay) and
-// tests/rl/sum_tree_test.cpp compare the distribution with the earlier 8-ary double tree.
+// Rounding: the leaf-group sums and the level-1 prefix sums are single precision, and the mass
+// inside a level-2 node is rounded to float for the comparisons below it. A leaf boundary is
+// therefore exact up to about 2^-24 of the 256-leaf sum around it; everything above is double,
+// as in the earlier 8-ary tree. docs/ALGORITHMS.md ("Sum tree") and tests/rl/sum_tree_test.cpp
+// compare the distribution with that tree.
 #include <cstdint>
 #include <vector>
 
