@@ -258,6 +258,15 @@ TEST(Trainer, RejectsBadConfig) {
   c = tiny_pendulum(2);
   c.eval_sampled = -1;
   EXPECT_THROW(validate_train_config(c, "x"), InputError);
+  c = tiny_pendulum(2);
+  c.shield.steer_samples = -3;
+  try {
+    validate_train_config(c, "run.yaml");
+    ADD_FAILURE() << "negative shield.steer_samples accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("shield.steer_samples"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run.yaml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Trainer, ValidationWorldsMustUseValidationSeeds) {
