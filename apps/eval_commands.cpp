@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -200,12 +201,30 @@ ResolvedConfigs resolve_configs(const EvalArgs& args) {
   return c;
 }
 
+/// A policy trained behind the safety shield (its file's metadata says so) evaluated without one
+/// meets dynamics it never trained in: say so on stderr, with the settings to use.
+void note_shield_mismatch(const Policy& policy, const EvalConfig& eval, const std::string& path) {
+#ifdef SACNAV_HAVE_POLICY_LOADER
+  const auto* mlp = dynamic_cast<const MlpPolicy*>(&policy);
+  if (mlp == nullptr || eval.shield.enabled) return;
+  const auto meta = nlohmann::json::parse(mlp->file().metadata_json, nullptr, false);
+  if (!meta.is_object() || !meta.contains("shield")) return;
+  std::fprintf(stderr,
+               "note: %s was trained behind the safety shield %s; evaluating it without one "
+               "(use --shield or an --eval-config with that shield: section)\n",
+               path.c_str(), meta["shield"].dump().c_str());
+#else
+  (void)policy, (void)eval, (void)path;
+#endif
+}
+
 /// Runs the policy of the arguments on every world (the library applies a policy's own sensor).
 WorldsResult evaluate_policy(const EvalArgs& args, const ResolvedConfigs& c,
                              const std::vector<std::shared_ptr<const Scenario>>& worlds,
                              const WorldProgress& progress) {
   if (args.planner.empty()) {
     const std::unique_ptr<Policy> policy = load_learned_policy(args.policy);
+    note_shield_mismatch(*policy, c.eval, args.policy);
     return evaluate_worlds(worlds, *policy, c.env, c.eval, progress);
   }
   const PolicyFactory make = [&](const Scenario& world) {

@@ -355,5 +355,28 @@ TEST(Trainer, NavRunEvaluatesTheExportedPolicyOnValidationWorlds) {
   EXPECT_EQ(rows, 2);
 }
 
+TEST(Trainer, ShieldedRunEvaluatesShieldedAndMarksThePolicyFile) {
+  TrainConfig c = tiny_pendulum(2);
+  c.env = "nav";
+  c.scenario = std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/mixed_1.yaml";
+  c.warmup_steps = 100;
+  c.eval_every = 1;
+  c.shield.enabled = true;
+  c.shield.steer_samples = 5;
+  const std::string dir = run_dir("nav_shield");
+  ASSERT_EQ(train(c, options_for(dir)), TrainStatus::kFinished);
+  const auto eval = nlohmann::json::parse(bytes_of(dir + "/eval.json"));
+  EXPECT_TRUE(eval.at("config").at("shield").at("enabled").get<bool>());
+  const PolicyFile file = load_policy_file(dir + "/policy.sacnav");
+  const auto meta = nlohmann::json::parse(file.metadata_json);
+  EXPECT_EQ(meta.at("shield").at("steer_samples").get<int>(), 5);
+  // Without the shield the file says nothing about one.
+  c.shield = SafetyShieldConfig{};
+  const std::string plain = run_dir("nav_no_shield");
+  ASSERT_EQ(train(c, options_for(plain)), TrainStatus::kFinished);
+  EXPECT_FALSE(nlohmann::json::parse(load_policy_file(plain + "/policy.sacnav").metadata_json)
+                   .contains("shield"));
+}
+
 }  // namespace
 }  // namespace sacnav

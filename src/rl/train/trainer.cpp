@@ -343,6 +343,15 @@ class Run {
                            {"scenario", config_.scenario},  {"seed", config_.seed},
                            {"episodes", p_.episodes_done},  {"updates", agent_->updates()},
                            {"total_steps", p_.total_steps}, {"commit", options_.commit}};
+    if (config_.shield.enabled) {  // deploy behind the same shield (sacnav eval warns otherwise)
+      const SafetyShieldConfig& s = config_.shield;
+      meta["shield"] = {{"enabled", true},
+                        {"horizon", s.horizon},
+                        {"margin", s.margin},
+                        {"speed_samples", s.speed_samples},
+                        {"steer_samples", s.steer_samples},
+                        {"steer_weight", s.steer_weight}};
+    }
     collect_->env(0).describe(file);
     file.metadata_json = meta.dump();
     return file;
