@@ -15,3 +15,6 @@ lidar:
 # Sub-goal distance along a global plan on the plan topic (nav_msgs/Path), as in
 # `sacnav eval --global-plan shortest`.
 plan_lookahead: 1.0
+# The safety shield of configs/eval/shield.yaml (docs/PLANNERS.md "Safety shield"): with it the
+# generalist's test-set evaluation has no collision (docs/GENERALIZATION.md "Safety shield").
+shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0}
