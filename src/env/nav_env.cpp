@@ -214,10 +214,12 @@ const Observation& NavEnv::reset() {
   return obs_;
 }
 
-void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead) {
-  SACNAV_DEMAND(lookahead > 0.0);
+void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
+                             double min_lookahead) {
+  SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
   plan_.set_plan(points);
   plan_lookahead_ = lookahead;
+  plan_min_lookahead_ = std::min(min_lookahead, lookahead);
   update_observation();
   encoder_.reset();
   encoder_.push(obs_, Action{});
@@ -229,7 +231,12 @@ void NavEnv::update_observation() {
   goal_distance_ = norm(to_goal);
   if (plan_.active()) {
     // The policy sees the sub-goal on the global plan.
-    const Vec2 target = plan_.subgoal({state_.pose.x, state_.pose.y}, plan_lookahead_);
+    const double lookahead =
+        plan_min_lookahead_ > 0.0
+            ? std::max(plan_min_lookahead_,
+                       plan_lookahead_ * std::abs(state_.v) / scenario_->robot.v_max)
+            : plan_lookahead_;
+    const Vec2 target = plan_.subgoal({state_.pose.x, state_.pose.y}, lookahead);
     const Vec2 to_target{target.x - state_.pose.x, target.y - state_.pose.y};
     obs_.goal_distance = norm(to_target);
     obs_.goal_angle = wrap_angle(std::atan2(to_target.y, to_target.x) - state_.pose.yaw);

@@ -45,6 +45,10 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
     fail("clearance_substeps", std::to_string(config.clearance_substeps), "must be >= 1");
   }
   validate_safety_shield_config(config.shield, source);
+  if (!(config.plan_min_lookahead >= 0.0 && config.plan_min_lookahead <= config.plan_lookahead)) {
+    fail("plan_min_lookahead", std::to_string(config.plan_min_lookahead),
+         "must be in [0, plan_lookahead]");
+  }
 }
 
 Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
@@ -208,7 +212,9 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       auto follow_plan = [&](NavEnv& e) {
         // The plan keeps plan_clearance beyond the robot radius where the world allows.
         plan = planner->plan({e.start().x, e.start().y}, e.goal());
-        if (plan.found) e.set_global_plan(plan.points, config.plan_lookahead);
+        if (plan.found) {
+          e.set_global_plan(plan.points, config.plan_lookahead, config.plan_min_lookahead);
+        }
       };
       const bool planned = config.global_plan == "shortest";
       record.trajectory = run_episode(
@@ -349,6 +355,7 @@ json config(const EvalConfig& c) {
           {"global_plan", c.global_plan},
           {"plan_lookahead", c.plan_lookahead},
           {"plan_clearance", c.plan_clearance},
+          {"plan_min_lookahead", c.plan_min_lookahead},
           {"shield",
            {{"enabled", c.shield.enabled},
             {"horizon", c.shield.horizon},

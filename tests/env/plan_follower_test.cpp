@@ -68,5 +68,28 @@ TEST(NavEnvPlan, ObservationSeesTheSubgoalEpisodeEndsAtTheGoal) {
   EXPECT_NEAR(env.observation().goal_distance, 2.0, 1e-12);
 }
 
+TEST(NavEnvPlan, SpeedScaledLookaheadAimsNearWhenSlow) {
+  auto scenario = std::make_shared<const Scenario>(parse_scenario(
+      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.0, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 1.0, y: 0.0}\nobstacles: []\n",
+      "t.yaml"));
+  NavEnv env(scenario, EnvConfig{});
+  env.reset(0);
+  // At rest: the minimum lookahead, 0.3 m up the first leg.
+  env.set_global_plan({{-1, 0}, {-1, 1.5}, {1, 1.5}, {1, 0}}, 1.0, 0.3);
+  EXPECT_NEAR(env.observation().goal_distance, 0.3, 1e-9);
+  env.step({0.0, 0.0});  // standing: still the minimum
+  EXPECT_NEAR(env.observation().goal_distance, 0.3, 1e-9);
+  const double v_max = scenario->robot.v_max;
+  env.step({2.0, 0.0});  // turning in place: v = 0
+  EXPECT_NEAR(env.observation().goal_distance, 0.3, 1e-9);
+  // At full speed the whole lookahead.
+  env.step({0.0, v_max});
+  EXPECT_GT(env.observation().goal_distance, 0.9);
+  // Half speed: half the lookahead, never below the minimum.
+  env.step({0.0, 0.5 * v_max});
+  EXPECT_NEAR(env.observation().goal_distance, 0.5, 0.05);
+}
+
 }  // namespace
 }  // namespace sacnav

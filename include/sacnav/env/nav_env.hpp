@@ -136,7 +136,11 @@ class NavEnv {
   /// Follow a global plan this episode (call right after reset()): the observation's goal is then
   /// the sub-goal `lookahead` metres along `points` (PlanFollower); the episode still ends at the
   /// real goal and the reward still measures the approach to it. reset() clears the plan.
-  void set_global_plan(const std::vector<Vec2>& points, double lookahead);
+  /// `min_lookahead` > 0 scales the lookahead with speed (Nav2's regulated pure pursuit):
+  /// max(min_lookahead, lookahead * v / v_max), so a robot slowed at a corner aims at the plan
+  /// near it instead of past the corner; 0 keeps it fixed.
+  void set_global_plan(const std::vector<Vec2>& points, double lookahead,
+                       double min_lookahead = 0.0);
   const PlanFollower& plan() const { return plan_; }
   /// Metres from the robot centre to the real goal (the observation's may be a sub-goal's).
   double goal_distance() const { return goal_distance_; }
@@ -171,6 +175,7 @@ class NavEnv {
   ObservationEncoder encoder_;
   PlanFollower plan_;
   double plan_lookahead_{1.0};
+  double plan_min_lookahead_{0.0};  ///< metres; 0: fixed lookahead
   double goal_distance_{0.0};
   EnvConfig config_;
   Rng rng_;

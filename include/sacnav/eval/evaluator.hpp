@@ -27,7 +27,9 @@ struct EvalConfig {
   std::string global_plan{"none"};  ///< none, or shortest: follow the exact shortest path
   double plan_lookahead{1.0};       ///< metres along the plan to the sub-goal (global_plan)
   double plan_clearance{0.1};       ///< metres the plan keeps beyond the robot radius (if it can)
-  SafetyShieldConfig shield;        ///< collision monitor after the policy (off by default)
+  /// Metres; > 0: the lookahead scales with speed between this and plan_lookahead (NavEnv).
+  double plan_min_lookahead{0.0};
+  SafetyShieldConfig shield;  ///< collision monitor after the policy (off by default)
 
   void visit(FieldVisitor& v) {
     v.field("fixed_episodes", fixed_episodes, "count");
@@ -40,6 +42,7 @@ struct EvalConfig {
     v.choice("global_plan", global_plan, {"none", "shortest"});
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_clearance", plan_clearance, "m");
+    v.field("plan_min_lookahead", plan_min_lookahead, "m (0 = fixed lookahead)");
     v.section("shield", shield);
   }
 };
