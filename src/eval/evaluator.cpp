@@ -360,7 +360,9 @@ json config(const EvalConfig& c) {
            {{"enabled", c.shield.enabled},
             {"horizon", c.shield.horizon},
             {"margin", c.shield.margin},
-            {"speed_samples", c.shield.speed_samples}}},
+            {"speed_samples", c.shield.speed_samples},
+            {"steer_samples", c.shield.steer_samples},
+            {"steer_weight", c.shield.steer_weight}}},
           {"interval_mean", "percentile bootstrap of the mean"},
           {"interval_rate", "Wilson score"}};
 }

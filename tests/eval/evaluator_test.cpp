@@ -249,6 +249,7 @@ TEST(Evaluate, ShieldTurnsAWallCollisionIntoATimeoutAndCountsItsSteps) {
   }
   const auto j = nlohmann::json::parse(eval_result_to_json(shielded));
   EXPECT_TRUE(j["config"]["shield"]["enabled"].get<bool>());
+  EXPECT_EQ(j["config"]["shield"]["steer_samples"].get<int>(), config.shield.steer_samples);
   EXPECT_GT(j["episodes"][0]["metrics"]["shield_steps"].get<int>(), 100);
   EXPECT_GT(j["summary"]["fixed"]["shield_fraction"]["mean"].get<double>(), 0.5);
   // A margin that lets the centre come closer than the collision reading is refused.
