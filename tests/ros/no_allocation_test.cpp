@@ -43,10 +43,13 @@ class Forward final : public Policy {
 };
 
 // Runs the control path for `ticks` periods and returns the allocations it made.
-long allocations_while_driving(Policy& policy, int ticks) {
+long allocations_while_driving(Policy& policy, int ticks, bool shield = false) {
   PlannerNodeConfig config;
+  config.shield.enabled = shield;
+  config.shield.steer_samples = 21;
   ControlCore core(config, policy);
   std::vector<float> ranges(360, 2.0f);
+  for (int k = 170; k <= 190; ++k) ranges[k] = 0.18f;  // an obstacle ahead: the shield acts
   ranges[7] = std::numeric_limits<float>::quiet_NaN();
   ranges[9] = std::numeric_limits<float>::infinity();
   ranges[11] = -std::numeric_limits<float>::infinity();
@@ -67,7 +70,9 @@ long allocations_while_driving(Policy& policy, int ticks) {
     const double t = 0.1 * i;
     EXPECT_EQ(core.on_scan(scan, 0.1, t), ScanCheck::kOk);
     core.on_odom({0.001 * i, 0.0, 0.0}, t);
-    EXPECT_EQ(core.tick(t).state, ControlState::kDriving);
+    const ControlOutput out = core.tick(t);
+    EXPECT_EQ(out.state, ControlState::kDriving);
+    EXPECT_EQ(out.shielded, shield);
   }
   core.tick(100.0);  // stale
   return g_allocations.load() - before;
@@ -76,6 +81,11 @@ long allocations_while_driving(Policy& policy, int ticks) {
 TEST(NoAllocation, ControlPathWithAScriptedPolicy) {
   Forward policy;
   EXPECT_EQ(allocations_while_driving(policy, 200), 0);
+}
+
+TEST(NoAllocation, ControlPathBehindTheSafetyShield) {
+  Forward policy;
+  EXPECT_EQ(allocations_while_driving(policy, 200, true), 0);
 }
 
 TEST(NoAllocation, CounterSeesAllocations) {

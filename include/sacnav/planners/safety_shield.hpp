@@ -57,7 +57,7 @@ class SafetyShield {
 
  private:
   /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
-  /// started now, over the horizon, braking from v at the acceleration limit after one period.
+  /// started now, held for the horizon, then braking at the acceleration limit (if any).
   double arc_clearance(double omega, double v) const;
   RobotConfig robot_;
   double range_cutoff_;
