@@ -95,17 +95,24 @@ class NodeCounter final : public YAML::EventHandler {
 
 // Visits the document with every alias expanded, stopping past kMaxYamlNodes nodes: a few
 // anchors referenced many times (an alias bomb) would make the readers walk an exponential tree.
-void count_expanded(const YAML::Node& node, std::size_t& visited, const std::string& source) {
+void count_expanded(const YAML::Node& node, std::size_t& visited, const std::string& source,
+                    int depth = 0) {
   if (++visited > kMaxYamlNodes) {
     throw InputError(source + ": YAML document has more than " + std::to_string(kMaxYamlNodes) +
                      " nodes once its aliases are expanded (limit; an alias bomb?)");
   }
+  if (depth > kMaxYamlDepth) {
+    throw InputError(source + ": YAML document is nested more than " +
+                     std::to_string(kMaxYamlDepth) +
+                     " levels deep once its aliases are expanded (limit; an alias inside its own "
+                     "anchor?)");
+  }
   if (node.IsSequence()) {
-    for (const auto& item : node) count_expanded(item, visited, source);
+    for (const auto& item : node) count_expanded(item, visited, source, depth + 1);
   } else if (node.IsMap()) {
     for (const auto& entry : node) {
-      count_expanded(entry.first, visited, source);
-      count_expanded(entry.second, visited, source);
+      count_expanded(entry.first, visited, source, depth + 1);
+      count_expanded(entry.second, visited, source, depth + 1);
     }
   }
 }

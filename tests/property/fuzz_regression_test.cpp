@@ -17,6 +17,24 @@ namespace {
 
 const std::string kRegressions = std::string(SACNAV_SOURCE_DIR) + "/fuzz/regressions/";
 
+// fuzz_config, stack overflow (2026-12-17): an alias inside its own anchor (`&1 ... *1`) makes
+// yaml-cpp build a cyclic node; the alias-expansion count recursed until the stack ran out. It
+// now stops at kMaxYamlDepth levels with an InputError naming the file. (The harness's first byte
+// picks the config type; the rest is the YAML.)
+TEST(FuzzRegression, RecursiveAliasIsAnInputErrorNotAStackOverflow) {
+  for (const char* name : {"config_recursive_alias.yaml", "config_recursive_alias_2.yaml"}) {
+    const std::string text = read_text_file(kRegressions + name).substr(1);
+    try {
+      config_from_yaml_text<EnvConfig>(text, "alias.yaml");
+      ADD_FAILURE() << name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("alias.yaml"), std::string::npos) << e.what();
+    }
+  }
+  // A plain recursive alias, written by hand.
+  EXPECT_THROW(config_from_yaml_text<EnvConfig>("a: &x [*x]\n", "self.yaml"), InputError);
+}
+
 // fuzz_scenario, timeout: a damaged scenario (a paper scene with two lines spliced in) made
 // yaml-cpp's event parser report empty documents without end; the node-count pass looped over
 // them until a million nodes. The file is refused (or read) at once now.

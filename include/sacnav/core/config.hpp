@@ -88,6 +88,9 @@ inline constexpr std::size_t kMaxYamlBytes = std::size_t{16} << 20;
 /// YAML nodes (scalars, sequences, mappings) in one document, counted as parsed and again with
 /// every alias expanded (an alias bomb is refused without being expanded).
 inline constexpr std::size_t kMaxYamlNodes = 1000000;
+/// Nesting levels a YAML document may have once its aliases are expanded (an alias inside its own
+/// anchor makes it endless).
+inline constexpr int kMaxYamlDepth = 200;
 /// Bytes read_text_file reads unless told otherwise (checkpoints are the largest files).
 inline constexpr std::size_t kMaxReadBytes = std::size_t{4} << 30;
 
