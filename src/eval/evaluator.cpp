@@ -172,15 +172,8 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
   Rng bootstrap = master.split();
 
   const ShortestPathGraph graph(*scenario, scenario->robot.radius, 0.0);
-  if (config.shield.enabled &&
-      scenario->robot.radius + config.shield.margin < env_config.reward.obstacle_threshold) {
-    throw InputError(
-        "evaluation config: shield.margin " + std::to_string(config.shield.margin) +
-        " keeps the robot centre closer than the collision reading obstacle_threshold " +
-        std::to_string(env_config.reward.obstacle_threshold) +
-        " m; it must be at least obstacle_threshold - robot radius (" +
-        std::to_string(env_config.reward.obstacle_threshold - scenario->robot.radius) + " m)");
-  }
+  check_shield_margin(config.shield, scenario->robot.radius, env_config.reward.obstacle_threshold,
+                      "evaluation config");
   std::unique_ptr<GlobalPlanner> planner;
   if (config.global_plan == "shortest") {
     planner = std::make_unique<GlobalPlanner>(*scenario, config.plan_clearance, 0.0);

@@ -36,6 +36,16 @@ void validate_safety_shield_config(const SafetyShieldConfig& c, const std::strin
   }
 }
 
+void check_shield_margin(const SafetyShieldConfig& c, double robot_radius,
+                         double obstacle_threshold, const std::string& source) {
+  if (!c.enabled || robot_radius + c.margin >= obstacle_threshold) return;
+  throw InputError(source + ": shield.margin " + std::to_string(c.margin) +
+                   " keeps the robot centre closer than the collision reading obstacle_threshold " +
+                   std::to_string(obstacle_threshold) +
+                   " m; it must be at least obstacle_threshold - robot radius (" +
+                   std::to_string(obstacle_threshold - robot_radius) + " m)");
+}
+
 SafetyShield::SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, double dt,
                            SafetyShieldConfig config)
     : robot_(robot),

@@ -40,6 +40,11 @@ struct SafetyShieldConfig {
 };
 /// Throws InputError naming `source` and the key (shield.<key>) for out-of-range values.
 void validate_safety_shield_config(const SafetyShieldConfig& config, const std::string& source);
+/// Throws InputError naming `source` and shield.margin when an enabled shield would let the robot
+/// centre (radius `robot_radius`) closer to a point than the collision reading
+/// `obstacle_threshold` (m): the shielded robot would then end episodes by a close reading.
+void check_shield_margin(const SafetyShieldConfig& config, double robot_radius,
+                         double obstacle_threshold, const std::string& source);
 
 class SafetyShield {
  public:

@@ -66,14 +66,9 @@ NavTrainingEnv::NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worl
                                const SafetyShieldConfig& shield)
     : worlds_(std::move(worlds)), env_(worlds_.at(0), config), shield_config_(shield) {
   env_.rng().reseed(seed);
-  if (!shield.enabled) return;
   for (const auto& world : worlds_) {
-    if (world->robot.radius + shield.margin < config.reward.obstacle_threshold) {
-      throw InputError("shield.margin " + std::to_string(shield.margin) + " lets the centre of " +
-                       world->name + "'s robot closer than nav.reward.obstacle_threshold " +
-                       std::to_string(config.reward.obstacle_threshold) +
-                       " m: it must be at least obstacle_threshold - radius");
-    }
+    check_shield_margin(shield, world->robot.radius, config.reward.obstacle_threshold,
+                        "world " + world->name);
   }
 }
 
