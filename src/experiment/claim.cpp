@@ -3,12 +3,14 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/error.hpp"
@@ -104,6 +106,18 @@ bool create_claim_file(const std::string& path, const std::string& text) {
   return created;
 }
 
+/// Takeover tickets per stale claim: one for each taker that died while holding the one before.
+constexpr int kMaxTakeoverLevels = 8;
+
+/// The takeover ticket of level `level` for the claim `path` holding `token`.
+std::string takeover_ticket(const std::string& path, const std::string& token, int level) {
+  std::string safe = token;  // a foreign claim file's token may hold any non-space byte
+  for (char& c : safe) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  }
+  return path + ".takeover." + safe + "." + std::to_string(level);
+}
+
 }  // namespace
 
 double unix_time_now() {
@@ -130,26 +144,40 @@ std::optional<Claim> Claim::try_acquire(const std::string& path, double stale_af
   const std::string text = format_claim(mine);
   if (create_claim_file(path, text)) return Claim(path, mine);
 
-  // Held: take it over only if its heartbeat is stale. Move the stale file aside to a name of our
-  // own (rename is atomic: of several processes doing this, one moves it), then check that what
-  // we moved is the claim we judged stale; if its holder refreshed it meanwhile, put it back.
+  // Held: take it over only if its heartbeat is stale. Of several processes that judge the same
+  // claim stale, one may replace it: the one that creates its takeover ticket (link(), exclusive
+  // like the claim itself). The winner checks that the claim is still the one it judged stale,
+  // replaces it with a rename (never leaving the path absent, so no third process can create a
+  // claim in between) and removes its ticket. A ticket left by a taker that died between those
+  // two steps goes stale like a claim, and the next level's ticket is used instead.
   const std::string seen = read_all(path);
   const std::optional<ClaimInfo> held = parse_claim(seen);
   if (!held) return std::nullopt;  // being replaced right now: try again later
   if (unix_time_now() - held->heartbeat <= stale_after) return std::nullopt;
-  const std::string aside = unique_beside(path, "stale");
-  if (::rename(path.c_str(), aside.c_str()) != 0) return std::nullopt;  // someone else moved it
-  if (read_all(aside) != seen) {
-    // Not the stale claim (refreshed, or a new holder's): restore it unless a claim exists again.
-    if (::link(aside.c_str(), path.c_str()) != 0 && errno != EEXIST) {
-      throw InputError(path + ": cannot restore a live claim: " + std::strerror(errno));
+  std::vector<std::string> tickets;
+  const auto drop_tickets = [&tickets] {
+    for (const std::string& t : tickets) ::unlink(t.c_str());
+  };
+  for (int level = 0;; ++level) {
+    if (level == kMaxTakeoverLevels) return std::nullopt;
+    const std::string ticket = takeover_ticket(path, held->token, level);
+    if (create_claim_file(ticket, text)) {
+      tickets.push_back(ticket);
+      break;
     }
-    ::unlink(aside.c_str());
+    const std::optional<ClaimInfo> taker = read_claim(ticket);
+    if (!taker || unix_time_now() - taker->heartbeat <= stale_after) {
+      return std::nullopt;  // another process is taking it over
+    }
+    tickets.push_back(ticket);  // its taker died: removed with ours
+  }
+  if (read_all(path) != seen) {  // refreshed by its holder, or already taken over
+    drop_tickets();
     return std::nullopt;
   }
-  ::unlink(aside.c_str());
-  if (create_claim_file(path, text)) return Claim(path, mine);
-  return std::nullopt;
+  write_file_atomic(path, text);
+  drop_tickets();
+  return Claim(path, mine);
 }
 
 bool Claim::refresh() {

@@ -72,7 +72,7 @@ TEST(Claim, RacingTakeoversOfOneStaleClaimHaveOneWinner) {
     int go[2];
     ASSERT_EQ(::pipe(go), 0);
     std::vector<pid_t> children;
-    for (int c = 0; c < 6; ++c) {
+    for (int c = 0; c < 8; ++c) {
       const pid_t pid = ::fork();
       ASSERT_GE(pid, 0);
       if (pid == 0) {
@@ -134,6 +134,25 @@ TEST(Claim, HeartbeatKeepsAClaimLive) {
   ASSERT_TRUE(info.has_value());
   EXPECT_GT(info->heartbeat, info->start_time + 1.0);
   EXPECT_EQ(info->pid, ::getpid());
+}
+
+TEST(Claim, TakeoverTicketOfALiveTakerBlocksAndADeadTakersIsPassed) {
+  const std::string dir = fresh_folder("ticket");
+  const std::string path = dir + "/run.claim";
+  write_claim(path, unix_time_now() - 100.0, "old/token");  // any byte but a space, '/' too
+  // Another process is taking it over right now: its ticket is fresh.
+  write_claim(path + ".takeover.old_token.0", unix_time_now(), "taker");
+  EXPECT_FALSE(Claim::try_acquire(path, 5.0).has_value());
+  EXPECT_EQ(read_claim(path)->token, "old/token");
+  // That taker died before replacing the claim: its ticket goes stale and the next level is used.
+  write_claim(path + ".takeover.old_token.0", unix_time_now() - 50.0, "taker");
+  std::optional<Claim> taken = Claim::try_acquire(path, 5.0);
+  ASSERT_TRUE(taken.has_value());
+  EXPECT_EQ(read_claim(path)->token, taken->info().token);
+  std::ifstream level0(path + ".takeover.old_token.0");
+  std::ifstream level1(path + ".takeover.old_token.1");
+  EXPECT_FALSE(level0.good());  // both tickets are removed
+  EXPECT_FALSE(level1.good());
 }
 
 TEST(Claim, ForeignStaleClaimFileIsReclaimed) {

@@ -4,9 +4,11 @@
 // fails if the claim exists: the file appears complete or not at all, also on NFS). The claim
 // holds host, PID, start time and a heartbeat that its holder refreshes; a claim whose heartbeat
 // is older than `stale_after` seconds is stale and may be taken over (the run then resumes from
-// its checkpoint). Clocks of the machines sharing a folder must agree (NTP) to within a small
-// fraction of `stale_after`. Every worker start is also recorded, one line each, in
-// <claims>/<tag>.history (host, PID, time, step: train, resume, eval or baseline).
+// its checkpoint). Of the processes that find one claim stale, the one that creates its takeover
+// ticket (<tag>.claim.takeover.<token>.<level>, link() again) replaces it, by rename(), so the
+// claim path never goes missing in between. Clocks of the machines sharing a folder must agree
+// (NTP) to within a small fraction of `stale_after`. Every worker start is also recorded, one line
+// each, in <claims>/<tag>.history (host, PID, time, step: train, resume, eval or baseline).
 #include <cstdint>
 #include <optional>
 #include <string>
