@@ -51,6 +51,7 @@ struct EvalArgs {
   CLI::Option* seed_option{nullptr};
   CLI::Option* plan_option{nullptr};
   CLI::Option* lookahead_option{nullptr};
+  CLI::Option* sight_option{nullptr};
   CLI::Option* max_steps_option{nullptr};
 };
 
@@ -181,6 +182,7 @@ ResolvedConfigs resolve_configs(const EvalArgs& args) {
   if (args.shield) c.eval.shield.enabled = true;
   if (args.plan_option->count() > 0) c.eval.global_plan = args.eval.global_plan;
   if (args.lookahead_option->count() > 0) c.eval.plan_lookahead = args.eval.plan_lookahead;
+  if (args.sight_option->count() > 0) c.eval.plan_sight_margin = args.eval.plan_sight_margin;
   validate_eval_config(c.eval, args.eval_config.empty() ? "command line" : args.eval_config);
   if (!args.env_config.empty()) {
     c.env = config_from_yaml_file<EnvConfig>(args.env_config);
@@ -409,6 +411,10 @@ void add_eval_commands(CLI::App& app) {
       eval->add_option("--plan-lookahead", args->eval.plan_lookahead,
                        "metres along the plan from the robot's projection to the sub-goal")
           ->capture_default_str();
+  args->sight_option = eval->add_option(
+      "--plan-sight-margin", args->eval.plan_sight_margin,
+      "metres beyond the robot radius: keep the sub-goal where the scan shows a straight, clear "
+      "line to it (negative: off)");
   eval->add_option("--eval-config", args->eval_config,
                    "YAML with evaluator settings (fixed_episodes, sampled_episodes, seed, "
                    "confidence, bootstrap_resamples, ...; docs/METRICS.md)");

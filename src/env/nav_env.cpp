@@ -215,11 +215,14 @@ const Observation& NavEnv::reset() {
 }
 
 void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
-                             double min_lookahead) {
+                             double min_lookahead, double sight_margin) {
   SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
   plan_.set_plan(points);
   plan_lookahead_ = lookahead;
   plan_min_lookahead_ = std::min(min_lookahead, lookahead);
+  plan_sight_margin_ = sight_margin;
+  hit_x_.resize(state_.ranges.size());
+  hit_y_.resize(state_.ranges.size());
   update_observation();
   encoder_.reset();
   encoder_.push(obs_, Action{});
@@ -236,7 +239,20 @@ void NavEnv::update_observation() {
             ? std::max(plan_min_lookahead_,
                        plan_lookahead_ * std::abs(state_.v) / scenario_->robot.v_max)
             : plan_lookahead_;
-    const Vec2 target = plan_.subgoal({state_.pose.x, state_.pose.y}, lookahead);
+    const Vec2 p{state_.pose.x, state_.pose.y};
+    Vec2 target;
+    if (plan_sight_margin_ >= 0.0) {
+      const SceneGeometry& g = scenario_->geometry;
+      const int hits = scan_hit_points(state_.pose, state_.ranges.data(), g.beam_cos.data(),
+                                       g.beam_sin.data(), static_cast<int>(state_.ranges.size()),
+                                       scenario_->lidar.range_max, hit_x_.data(), hit_y_.data());
+      const double clearance = scenario_->robot.radius + plan_sight_margin_;
+      target = plan_.visible_subgoal(p, lookahead, [&](Vec2 q) {
+        return line_clear_of_points(p, q, hit_x_.data(), hit_y_.data(), hits, clearance);
+      });
+    } else {
+      target = plan_.subgoal(p, lookahead);
+    }
     const Vec2 to_target{target.x - state_.pose.x, target.y - state_.pose.y};
     obs_.goal_distance = norm(to_target);
     obs_.goal_angle = wrap_angle(std::atan2(to_target.y, to_target.x) - state_.pose.yaw);

@@ -71,4 +71,33 @@ Vec2 PlanFollower::subgoal(Vec2 p, double lookahead, double window) {
   return point_at(progress_ + lookahead);
 }
 
+int scan_hit_points(Pose2 pose, const double* ranges, const double* beam_cos,
+                    const double* beam_sin, int n, double range_max, double* x, double* y) {
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  int hits = 0;
+  for (int i = 0; i < n; ++i) {
+    const double r = ranges[i];
+    if (!(r >= 0.0 && r < range_max)) continue;
+    x[hits] = pose.x + r * (c * beam_cos[i] - s * beam_sin[i]);
+    y[hits] = pose.y + r * (s * beam_cos[i] + c * beam_sin[i]);
+    ++hits;
+  }
+  return hits;
+}
+
+bool line_clear_of_points(Vec2 p, Vec2 q, const double* x, const double* y, int n,
+                          double clearance) {
+  const Vec2 pq = q - p;
+  const double len2 = dot(pq, pq);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 h{x[i], y[i]};
+    const Vec2 ph = h - p;
+    const double t = len2 > 0.0 ? std::clamp(dot(ph, pq) / len2, 0.0, 1.0) : 0.0;
+    const double d2 = dot(h - (p + pq * t), h - (p + pq * t));
+    const double limit = std::min(clearance * clearance, dot(ph, ph));
+    if (d2 < limit - 1e-12) return false;
+  }
+  return true;
+}
+
 }  // namespace sacnav

@@ -49,6 +49,10 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
     fail("plan_min_lookahead", std::to_string(config.plan_min_lookahead),
          "must be in [0, plan_lookahead]");
   }
+  if (!(config.plan_sight_margin <= 1.0)) {
+    fail("plan_sight_margin", std::to_string(config.plan_sight_margin),
+         "must be at most 1 m (negative: off)");
+  }
 }
 
 Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
@@ -206,14 +210,18 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
         // The plan keeps plan_clearance beyond the robot radius where the world allows.
         plan = planner->plan({e.start().x, e.start().y}, e.goal());
         if (plan.found) {
-          e.set_global_plan(plan.points, config.plan_lookahead, config.plan_min_lookahead);
+          e.set_global_plan(plan.points, config.plan_lookahead, config.plan_min_lookahead,
+                            config.plan_sight_margin);
         }
       };
       const bool planned = config.global_plan == "shortest";
       record.trajectory = run_episode(
           env, acting, record.seed,
           planned ? std::function<void(NavEnv&)>(follow_plan) : std::function<void(NavEnv&)>());
-      if (shielded) record.trajectory.shield_steps = shielded->episode_interventions();
+      if (shielded) {
+        record.trajectory.shield_steps = shielded->episode_interventions();
+        record.trajectory.shield_recoveries = shielded->episode_recoveries();
+      }
       record.start = record.trajectory.poses.front();
       record.goal = record.trajectory.goal;
       reference.shortest_path_length =
@@ -295,7 +303,8 @@ json to_json(const EpisodeMetrics& m) {
           {"optimal_time", m.optimal_time},
           {"barn_score", m.barn_score},
           {"spl", m.spl},
-          {"shield_steps", m.shield_steps}};
+          {"shield_steps", m.shield_steps},
+          {"shield_recoveries", m.shield_recoveries}};
 }
 
 json to_json(const Trajectory& t) {
@@ -349,13 +358,18 @@ json config(const EvalConfig& c) {
           {"plan_lookahead", c.plan_lookahead},
           {"plan_clearance", c.plan_clearance},
           {"plan_min_lookahead", c.plan_min_lookahead},
+          {"plan_sight_margin", c.plan_sight_margin},
           {"shield",
            {{"enabled", c.shield.enabled},
             {"horizon", c.shield.horizon},
             {"margin", c.shield.margin},
             {"speed_samples", c.shield.speed_samples},
             {"steer_samples", c.shield.steer_samples},
-            {"steer_weight", c.shield.steer_weight}}},
+            {"steer_weight", c.shield.steer_weight},
+            {"recovery_after", c.shield.recovery_after},
+            {"recovery_steps", c.shield.recovery_steps},
+            {"recovery_speed", c.shield.recovery_speed},
+            {"recovery_free", c.shield.recovery_free}}},
           {"interval_mean", "percentile bootstrap of the mean"},
           {"interval_rate", "Wilson score"}};
 }

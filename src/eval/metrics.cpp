@@ -111,6 +111,7 @@ EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajector
   m.collision_moving = trajectory.outcome == Outcome::kCollision && trajectory.collision_moving;
   m.steps = trajectory.steps();
   m.shield_steps = trajectory.shield_steps;
+  m.shield_recoveries = trajectory.shield_recoveries;
   m.path_length = trajectory_path_length(trajectory.poses);
   m.duration = trajectory.times.back();
 

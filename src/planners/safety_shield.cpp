@@ -6,6 +6,7 @@
 
 #include "planners/beams.hpp"
 #include "sacnav/core/error.hpp"
+#include "sacnav/env/plan_follower.hpp"
 
 namespace sacnav {
 namespace {
@@ -34,6 +35,18 @@ void validate_safety_shield_config(const SafetyShieldConfig& c, const std::strin
   if (!(c.steer_weight >= 0.0 && c.steer_weight <= 1e6)) {
     bad("steer_weight", "must be in [0, 1e6]", c.steer_weight);
   }
+  if (c.recovery_after < 0 || c.recovery_after > 100000) {
+    bad("recovery_after", "must be in [0, 100000] steps", c.recovery_after);
+  }
+  if (c.recovery_steps < 1 || c.recovery_steps > 100000) {
+    bad("recovery_steps", "must be in [1, 100000] steps", c.recovery_steps);
+  }
+  if (!(c.recovery_speed >= 0.0 && c.recovery_speed <= 10.0)) {
+    bad("recovery_speed", "must be in [0, 10] m/s", c.recovery_speed);
+  }
+  if (!(c.recovery_free >= 0.0 && c.recovery_free <= 100.0)) {
+    bad("recovery_free", "must be in [0, 100] m", c.recovery_free);
+  }
 }
 
 void check_shield_margin(const SafetyShieldConfig& c, double robot_radius,
@@ -55,11 +68,14 @@ SafetyShield::SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, d
   validate_safety_shield_config(config_, "safety shield");
   SACNAV_DEMAND(dt > 0.0 && lidar.beams > 0);
   for (double angle : planners_detail::beam_angles(lidar)) {
+    beam_angle_.push_back(angle);
     beam_cos_.push_back(std::cos(angle));
     beam_sin_.push_back(std::sin(angle));
   }
   hit_x_.resize(beam_cos_.size());
   hit_y_.resize(beam_cos_.size());
+  all_x_.resize(beam_cos_.size());
+  all_y_.resize(beam_cos_.size());
 }
 
 double SafetyShield::arc_clearance(double omega, double v) const {
@@ -86,11 +102,66 @@ double SafetyShield::arc_clearance(double omega, double v) const {
   return std::sqrt(nearest);
 }
 
+void SafetyShield::reset() {
+  held_ = 0;
+  recovering_ = 0;
+}
+
 Action SafetyShield::filter(const Observation& obs, Action command, double current_v) {
   if (obs.ranges.size() != beam_cos_.size()) {
     throw InputError("safety shield: expected " + std::to_string(beam_cos_.size()) +
                      " range readings, got " + std::to_string(obs.ranges.size()));
   }
+  if (config_.recovery_after == 0) return limit(obs, command, current_v);
+  if (recovering_ > 0) {
+    --recovering_;
+    ++interventions_;
+    const long before = interventions_;
+    const Action sent = limit(obs, recovery_command(obs), current_v);
+    interventions_ = before;  // one intervention per step
+    return sent;
+  }
+  const Action sent = limit(obs, command, current_v);
+  const bool held = command.v > 0.02 * robot_.v_max && sent.v < 0.1 * command.v;
+  held_ = held ? held_ + 1 : 0;
+  if (held_ >= config_.recovery_after) {
+    held_ = 0;
+    recovering_ = config_.recovery_steps;
+    ++recoveries_;
+  }
+  return sent;
+}
+
+Action SafetyShield::recovery_command(const Observation& obs) {
+  // The direction nearest the goal's along which the robot disc can drive recovery_free metres
+  // keeping the margin from every hit point; none: turn toward the goal in place.
+  int points = 0;
+  for (std::size_t k = 0; k < beam_angle_.size(); ++k) {
+    const double r = obs.ranges[k];
+    if (!(r >= 0.0) || !(r < range_cutoff_)) continue;
+    all_x_[points] = r * beam_cos_[k];
+    all_y_[points] = r * beam_sin_[k];
+    ++points;
+  }
+  const double clearance = robot_.radius + config_.margin;
+  double heading = obs.goal_angle;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < beam_angle_.size(); ++k) {
+    const double off = std::abs(std::remainder(beam_angle_[k] - obs.goal_angle, 2.0 * kPi));
+    if (off >= best) continue;
+    const Vec2 end{config_.recovery_free * beam_cos_[k], config_.recovery_free * beam_sin_[k]};
+    if (line_clear_of_points({0.0, 0.0}, end, all_x_.data(), all_y_.data(), points, clearance)) {
+      best = off;
+      heading = beam_angle_[k];
+    }
+  }
+  heading = std::remainder(heading, 2.0 * kPi);
+  const double omega = std::clamp(3.0 * heading, robot_.omega_min, robot_.omega_max);
+  const double v = std::abs(heading) < 0.2 ? std::min(config_.recovery_speed, robot_.v_max) : 0.0;
+  return {omega, v};
+}
+
+Action SafetyShield::limit(const Observation& obs, Action command, double current_v) {
   hits_ = 0;
   if (!(command.v > 0.0)) return command;
   // Hit points that any checked arc can come near (the longest arc is the command's own).
@@ -155,15 +226,19 @@ ShieldedPolicy::ShieldedPolicy(Policy& inner, const RobotConfig& robot, const Li
 
 void ShieldedPolicy::reset() {
   inner_.reset();
+  shield_.reset();
   last_ = Action{};
   episode_interventions_ = 0;
+  episode_recoveries_ = 0;
 }
 
 Action ShieldedPolicy::act(const Observation& obs) {
   const Action proposed = inner_.act(obs);
   const long before = shield_.interventions();
+  const long recoveries_before = shield_.recoveries();
   last_ = shield_.filter(obs, proposed, last_.v);
   episode_interventions_ += static_cast<int>(shield_.interventions() - before);
+  episode_recoveries_ += static_cast<int>(shield_.recoveries() - recoveries_before);
   inner_.executed(last_);
   return last_;
 }

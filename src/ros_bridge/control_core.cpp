@@ -61,6 +61,13 @@ ControlCore::ControlCore(const PlannerNodeConfig& config, Policy& policy)
   const int sectors = converter_.layout().sectors;
   observation_.ranges.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
   scan_buffer_.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
+  for (int k = 0; k < sectors; ++k) {
+    const double a = converter_.layout().first_angle + k * converter_.layout().spacing;
+    sector_cos_.push_back(std::cos(a));
+    sector_sin_.push_back(std::sin(a));
+  }
+  hit_x_.assign(static_cast<std::size_t>(sectors), 0.0);
+  hit_y_.assign(static_cast<std::size_t>(sectors), 0.0);
 }
 
 ScanCheck ControlCore::on_scan(const LaserScanView& scan, double mounting_yaw,
@@ -88,6 +95,7 @@ void ControlCore::set_goal(Vec2 goal) {
   has_goal_ = true;
   goal_reached_ = false;
   policy_.reset();
+  shield_.reset();
 }
 
 void ControlCore::clear_goal() {
@@ -141,8 +149,22 @@ ControlOutput ControlCore::tick(double now) {
     const Vec2 to_goal = goal_ - Vec2{pose_.x, pose_.y};
     out.goal_distance = norm(to_goal);
     // With a global plan the policy sees the sub-goal on it; the goal test uses the real goal.
-    const Vec2 target =
-        plan_.active() ? plan_.subgoal({pose_.x, pose_.y}, config_.plan_lookahead) : goal_;
+    // With plan_sight_margin >= 0 the sub-goal stays where the sectors show a clear straight
+    // line to it (as in the evaluator; NavEnv::set_global_plan).
+    const Vec2 p{pose_.x, pose_.y};
+    Vec2 target = goal_;
+    if (plan_.active() && config_.plan_sight_margin >= 0.0 && has_scan_) {
+      const int hits =
+          scan_hit_points(pose_, observation_.ranges.data(), sector_cos_.data(), sector_sin_.data(),
+                          static_cast<int>(observation_.ranges.size()),
+                          converter_.layout().range_cap, hit_x_.data(), hit_y_.data());
+      const double clearance = config_.robot.radius + config_.plan_sight_margin;
+      target = plan_.visible_subgoal(p, config_.plan_lookahead, [&](Vec2 q) {
+        return line_clear_of_points(p, q, hit_x_.data(), hit_y_.data(), hits, clearance);
+      });
+    } else if (plan_.active()) {
+      target = plan_.subgoal(p, config_.plan_lookahead);
+    }
     const Vec2 to_target = target - Vec2{pose_.x, pose_.y};
     observation_.goal_distance = norm(to_target);
     observation_.goal_angle = wrap_angle(std::atan2(to_target.y, to_target.x) - pose_.yaw);

@@ -58,6 +58,10 @@ void validate_planner_node_config(const PlannerNodeConfig& c, const std::string&
   require_positive(source, "path_rate", c.path_rate);
   require_non_negative(source, "path_min_spacing", c.path_min_spacing);
   require_positive(source, "plan_lookahead", c.plan_lookahead);
+  if (!(c.plan_sight_margin <= 1.0)) {
+    reject(source, "plan_sight_margin", std::to_string(c.plan_sight_margin),
+           "must be at most 1 m (negative: off)");
+  }
   if (c.path_max_poses < 2) {
     reject(source, "path_max_poses", std::to_string(c.path_max_poses), "must be at least 2");
   }

@@ -91,5 +91,70 @@ TEST(NavEnvPlan, SpeedScaledLookaheadAimsNearWhenSlow) {
   EXPECT_NEAR(env.observation().goal_distance, 0.5, 0.05);
 }
 
+TEST(LineClearOfPoints, BlocksWithinTheClearanceAndAllowsAwayFromANearPoint) {
+  const double x[] = {1.0};
+  const double y[] = {0.1};
+  // A point 0.1 m off a line from (0, 0) to (2, 0): blocked at clearance 0.2, clear at 0.05.
+  EXPECT_FALSE(line_clear_of_points({0, 0}, {2, 0}, x, y, 1, 0.2));
+  EXPECT_TRUE(line_clear_of_points({0, 0}, {2, 0}, x, y, 1, 0.05));
+  // Beyond the end of the segment it does not count.
+  EXPECT_TRUE(line_clear_of_points({0, 0}, {0.5, 0}, x, y, 1, 0.2));
+  // The robot is already 0.1 m from the point: moving away is clear, moving past it is not.
+  EXPECT_TRUE(line_clear_of_points({1.0, 0.0}, {1.0, -1.0}, x, y, 1, 0.2));
+  EXPECT_FALSE(line_clear_of_points({1.0, 0.0}, {2.0, 0.05}, x, y, 1, 0.2));
+  EXPECT_TRUE(line_clear_of_points({0, 0}, {2, 0}, x, y, 0, 0.2));  // no points: clear
+}
+
+TEST(PlanFollower, VisibleSubgoalPullsBackToWhatCanBeReachedStraight) {
+  PlanFollower f;
+  f.set_plan({{0, 0}, {2, 0}, {2, 2}});
+  // Everything past the corner is hidden: the sub-goal stops at the corner.
+  const auto before_corner = [](Vec2 q) { return q.y < 1e-9; };
+  Vec2 g = f.visible_subgoal({1.5, 0.0}, 1.0, before_corner);
+  EXPECT_NEAR(g.x, 2.0, 1e-9);
+  EXPECT_NEAR(g.y, 0.0, 1e-9);
+  EXPECT_NEAR(f.progress(), 1.5, 1e-12);  // the projection is subgoal()'s
+  // All visible: the plain lookahead point.
+  g = f.visible_subgoal({1.5, 0.0}, 1.0, [](Vec2) { return true; });
+  EXPECT_NEAR(g.y, 0.5, 1e-9);
+  // Nothing visible: the plain lookahead point too (the policy still has a goal).
+  g = f.visible_subgoal({1.5, 0.0}, 1.0, [](Vec2) { return false; });
+  EXPECT_NEAR(g.y, 0.5, 1e-9);
+}
+
+TEST(NavEnvPlan, LineOfSightSubgoalDoesNotAimThroughTheCorner) {
+  // A wall corner the plan turns around: from (-1, 0) right to (0.5, 0), then up to (0.5, 1.5).
+  // The box fills x < 0.3, y > 0.25: the line to the point 1.5 m ahead cuts through it.
+  auto scenario = std::make_shared<const Scenario>(parse_scenario(
+      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -0.2, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 0.5, y: 1.5}\nobstacles: [{box: {x: -0.6, y: 1.0, width: 1.8, height: 1.5}}]\n",
+      "t.yaml"));
+  const std::vector<Vec2> plan{{-1, 0}, {0.5, 0}, {0.5, 1.5}};
+  const auto crosses_box = [](Vec2 a, Vec2 b) {
+    for (double t = 0.0; t <= 1.0; t += 0.01) {
+      const Vec2 q = a + (b - a) * t;
+      if (q.x < 0.3 && q.y > 0.25) return true;
+    }
+    return false;
+  };
+  const auto target = [](const NavEnv& env) {
+    const Pose2 p = env.state().pose;
+    const double a = p.yaw + env.observation().goal_angle;
+    return Vec2{p.x + env.observation().goal_distance * std::cos(a),
+                p.y + env.observation().goal_distance * std::sin(a)};
+  };
+  NavEnv env(scenario, EnvConfig{});
+  env.reset(0);
+  env.set_global_plan(plan, 1.5);
+  const Vec2 start{-0.2, 0.0};
+  EXPECT_TRUE(crosses_box(start, target(env)));  // off: through the wall
+  env.reset(0);
+  env.set_global_plan(plan, 1.5, 0.0, 0.02);
+  const Vec2 seen = target(env);
+  EXPECT_FALSE(crosses_box(start, seen));
+  EXPECT_LT(norm(seen - start), 1.0);
+  EXPECT_GT(norm(seen - start), 0.6);  // still well ahead: up to the corner and a little past
+}
+
 }  // namespace
 }  // namespace sacnav

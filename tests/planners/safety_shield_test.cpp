@@ -166,7 +166,8 @@ TEST(SafetyShield, RefusesAReadingCountThatIsNotTheSensors) {
 TEST(SafetyShield, ConfigErrorsNameTheKey) {
   for (const char* text :
        {"horizon: 0.0", "horizon: .nan", "margin: 0.001", "margin: 2.0", "speed_samples: 0",
-        "enabled: maybe", "steer_samples: -1", "steer_weight: -1"}) {
+        "enabled: maybe", "steer_samples: -1", "steer_weight: -1", "recovery_after: -1",
+        "recovery_steps: 0", "recovery_speed: -0.1", "recovery_free: .nan"}) {
     try {
       const auto c = config_from_yaml_text<SafetyShieldConfig>(text, "shield.yaml");
       validate_safety_shield_config(c, "shield.yaml");
@@ -203,6 +204,57 @@ TEST(ShieldedPolicy, TurnsACollisionIntoAStopAgainstAWall) {
   EXPECT_EQ(r.trajectory.outcome, Outcome::kTimeout);
   EXPECT_GT(r.min_clearance, 0.0);
   EXPECT_GT(shielded.episode_interventions(), 0);
+}
+
+TEST(ShieldedPolicy, RecoveryFreesARobotHeldAgainstAWall) {
+  // A constant policy driving straight at a wall between it and the goal: the shield alone holds
+  // it there for the whole episode; with recovery the robot turns away, gets around the wall and
+  // never collides.
+  const auto s = wide_scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 1.0, yaw: 0.0}}]");
+  Constant straight({0.0, 0.34});
+  ShieldedPolicy held(straight, s->robot, s->lidar, s->sim.dt, on());
+  const auto stuck = roll_out(s, held);
+  EXPECT_EQ(stuck.trajectory.outcome, Outcome::kTimeout);
+  EXPECT_EQ(held.episode_recoveries(), 0);
+  EXPECT_LT(stuck.trajectory.poses.back().x, -0.1);  // in front of the wall
+  SafetyShieldConfig c = on();
+  c.recovery_after = 10;
+  ShieldedPolicy freed(straight, s->robot, s->lidar, s->sim.dt, c);
+  const auto r = roll_out(s, freed);
+  EXPECT_NE(r.trajectory.outcome, Outcome::kCollision);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_GT(freed.episode_recoveries(), 0);
+  double furthest = -10.0;
+  for (const Pose2& p : r.trajectory.poses) furthest = std::max(furthest, p.x);
+  EXPECT_GT(furthest, 0.2);  // past the wall
+  freed.reset();
+  EXPECT_EQ(freed.episode_recoveries(), 0);
+}
+
+TEST(SafetyShield, RecoveryTurnsTowardTheFreeDirectionNearestTheGoal) {
+  const auto s = wide_scene("[]");
+  SafetyShieldConfig c = on();
+  c.recovery_after = 3;
+  c.recovery_steps = 2;
+  SafetyShield shield(s->robot, s->lidar, s->sim.dt, c);
+  Observation obs = open_observation(*s, 2.0, 0.0);  // goal ahead, a wall ahead 0.15 m away
+  for (std::size_t k = 0; k < obs.ranges.size(); ++k) {
+    const double angle = -kPi + k * kPi / 180.0;
+    if (std::abs(angle) < 0.9) obs.ranges[k] = 0.15 / std::cos(angle);
+  }
+  for (int i = 0; i < 3; ++i) EXPECT_LT(shield.filter(obs, {0.0, 0.3}).v, 0.03);  // held
+  EXPECT_EQ(shield.recoveries(), 1);
+  // The recovery: in place (the free direction is > 0.2 rad off), toward the nearer free side.
+  const Action turn = shield.filter(obs, {0.0, 0.3});
+  EXPECT_DOUBLE_EQ(turn.v, 0.0);
+  EXPECT_NE(turn.omega, 0.0);
+  shield.filter(obs, {0.0, 0.3});
+  // Over: the policy's command again (held, and counting toward the next recovery).
+  EXPECT_LT(shield.filter(obs, {0.0, 0.3}).v, 0.03);
+  EXPECT_EQ(shield.recoveries(), 1);
+  shield.reset();
+  for (int i = 0; i < 2; ++i) shield.filter(obs, {0.0, 0.3});
+  EXPECT_EQ(shield.recoveries(), 1);  // reset forgot the held steps
 }
 
 // Random commands among circles, boxes and a polygon seen by a 360-beam scan: without the shield

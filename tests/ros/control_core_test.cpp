@@ -392,5 +392,45 @@ TEST(ControlCorePlan, PolicySeesTheSubgoalAndTheGoalIsThePlansEnd) {
   EXPECT_TRUE(core.has_goal());
 }
 
+TEST(ControlCorePlan, LineOfSightSubgoalStaysWhereTheScanShowsAClearLine) {
+  // The plan turns left at (1, 0); an obstacle 0.8 m away at 35-60 deg hides the point 1.5 m
+  // along it, (1, 0.5), from a straight drive.
+  std::vector<float> ranges(360, 3.0f);
+  for (int i = 180 + 35; i <= 180 + 60; ++i) ranges[static_cast<std::size_t>(i)] = 0.8f;
+  LaserScanView scan;
+  scan.angle_min = -kPi;
+  scan.angle_increment = 2.0 * kPi / 360.0;
+  scan.range_min = 0.12;
+  scan.range_max = 3.5;
+  scan.ranges = ranges.data();
+  scan.count = ranges.size();
+  const auto seen_with = [&](double margin) {
+    PlannerNodeConfig config;
+    config.plan_lookahead = 1.5;
+    config.plan_sight_margin = margin;
+    RecordingPolicy policy;
+    ControlCore core(config, policy);
+    EXPECT_EQ(core.on_scan(scan, 0.0, 0.0), ScanCheck::kOk);
+    core.on_odom({0.0, 0.0, 0.0}, 0.0);
+    core.set_plan({{0, 0}, {1, 0}, {1, 1.5}});
+    EXPECT_EQ(core.tick(0.01).state, ControlState::kDriving);
+    return policy.seen;
+  };
+  const Observation off = seen_with(-1.0);
+  EXPECT_NEAR(off.goal_distance, std::hypot(1.0, 0.5), 1e-9);
+  const Observation on = seen_with(0.05);
+  EXPECT_LT(on.goal_distance, std::hypot(1.0, 0.5) - 0.01);  // pulled back along the plan
+  EXPECT_GE(on.goal_distance, 1.0 - 1e-9);                   // no further than the corner
+  EXPECT_LT(on.goal_angle, off.goal_angle);
+  EXPECT_THROW(validate_planner_node_config(
+                   [] {
+                     PlannerNodeConfig c;
+                     c.plan_sight_margin = 2.0;
+                     return c;
+                   }(),
+                   "node.yaml"),
+               InputError);
+}
+
 }  // namespace
 }  // namespace sacnav

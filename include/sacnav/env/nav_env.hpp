@@ -138,9 +138,12 @@ class NavEnv {
   /// real goal and the reward still measures the approach to it. reset() clears the plan.
   /// `min_lookahead` > 0 scales the lookahead with speed (Nav2's regulated pure pursuit):
   /// max(min_lookahead, lookahead * v / v_max), so a robot slowed at a corner aims at the plan
-  /// near it instead of past the corner; 0 keeps it fixed.
+  /// near it instead of past the corner; 0 keeps it fixed. `sight_margin` >= 0 keeps the
+  /// sub-goal in line of sight (PlanFollower::visible_subgoal): the farthest point within the
+  /// lookahead that the robot disc can drive straight to keeping `sight_margin` metres beyond its
+  /// radius from every hit point of the current scan; < 0: off.
   void set_global_plan(const std::vector<Vec2>& points, double lookahead,
-                       double min_lookahead = 0.0);
+                       double min_lookahead = 0.0, double sight_margin = -1.0);
   const PlanFollower& plan() const { return plan_; }
   /// Metres from the robot centre to the real goal (the observation's may be a sub-goal's).
   double goal_distance() const { return goal_distance_; }
@@ -175,7 +178,9 @@ class NavEnv {
   ObservationEncoder encoder_;
   PlanFollower plan_;
   double plan_lookahead_{1.0};
-  double plan_min_lookahead_{0.0};  ///< metres; 0: fixed lookahead
+  double plan_min_lookahead_{0.0};     ///< metres; 0: fixed lookahead
+  double plan_sight_margin_{-1.0};     ///< metres; < 0: the sub-goal need not be in line of sight
+  std::vector<double> hit_x_, hit_y_;  ///< the scan's hit points, world frame (line of sight)
   double goal_distance_{0.0};
   EnvConfig config_;
   Rng rng_;

@@ -23,6 +23,22 @@ class PlanFollower {
   /// along is returned (the path's end if the path is shorter).
   Vec2 subgoal(Vec2 p, double lookahead, double window = 2.0);
 
+  /// subgoal(), pulled back along the path where the straight line to it is blocked: the
+  /// farthest point within `lookahead` of the projection, tried every `step` metres from the
+  /// lookahead point back, for which `visible(point)` holds (the lookahead point if none does).
+  /// A robot that has drifted off the path or reached a corner then aims at path it can drive
+  /// straight to, not at a point behind the corner.
+  template <class Visible>
+  Vec2 visible_subgoal(Vec2 p, double lookahead, Visible&& visible, double step = 0.05,
+                       double window = 2.0) {
+    const Vec2 far = subgoal(p, lookahead, window);
+    for (double s = lookahead; s > 0.0; s -= step) {
+      const Vec2 q = s == lookahead ? far : point_at(progress_ + s);
+      if (visible(q)) return q;
+    }
+    return far;
+  }
+
   /// Metres of path from its start to the last projection.
   double progress() const { return progress_; }
   double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
@@ -35,5 +51,18 @@ class PlanFollower {
   double progress_{0.0};
   int segment_{0};
 };
+
+/// The hit points of a scan read at `pose`: reading i along beam (beam_cos[i], beam_sin[i]) in
+/// the robot frame; readings at or beyond `range_max` (nothing hit) and non-finite ones are left
+/// out. Writes the world-frame points to x and y (room for n each); returns their count.
+int scan_hit_points(Pose2 pose, const double* ranges, const double* beam_cos,
+                    const double* beam_sin, int n, double range_max, double* x, double* y);
+
+/// True if the robot disc, moved straight from `p` to `q`, keeps `clearance` metres (centre to
+/// point) from every one of the `n` points (x[i], y[i]) — e.g. a scan's hit points, world frame.
+/// A point already closer to `p` than `clearance` only requires the line not to get closer to it,
+/// so a robot beside an obstacle may still aim away from it.
+bool line_clear_of_points(Vec2 p, Vec2 q, const double* x, const double* y, int n,
+                          double clearance);
 
 }  // namespace sacnav

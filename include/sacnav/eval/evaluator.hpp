@@ -29,6 +29,9 @@ struct EvalConfig {
   double plan_clearance{0.1};       ///< metres the plan keeps beyond the robot radius (if it can)
   /// Metres; > 0: the lookahead scales with speed between this and plan_lookahead (NavEnv).
   double plan_min_lookahead{0.0};
+  /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
+  /// (NavEnv::set_global_plan), < 0: off.
+  double plan_sight_margin{-1.0};
   SafetyShieldConfig shield;  ///< collision monitor after the policy (off by default)
 
   void visit(FieldVisitor& v) {
@@ -43,6 +46,7 @@ struct EvalConfig {
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_clearance", plan_clearance, "m");
     v.field("plan_min_lookahead", plan_min_lookahead, "m (0 = fixed lookahead)");
+    v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
     v.section("shield", shield);
   }
 };

@@ -21,7 +21,8 @@ struct Trajectory {
   /// poses.size() rows of obstacle_count entries; empty for static scenes.
   std::vector<Pose2> obstacle_poses;
   int obstacle_count{0};
-  int shield_steps{0};  ///< steps at which the safety shield lowered the policy's v
+  int shield_steps{0};       ///< steps at which the safety shield lowered the policy's v
+  int shield_recoveries{0};  ///< recoveries the shield started (shield.recovery_after)
 
   int steps() const { return static_cast<int>(actions.size()); }
 };
@@ -57,6 +58,7 @@ struct EpisodeMetrics {
   double barn_score{0.0};            ///< success * OT / clip(T, 2 OT, 8 OT), in [0, 0.5]
   double spl{0.0};      ///< success * L* / max(path_length, L*), in [0, 1] (Anderson et al. 2018)
   int shield_steps{0};  ///< steps at which the safety shield lowered v (0 without a shield)
+  int shield_recoveries{0};  ///< recoveries the shield started (0 without)
 };
 
 /// Length of the centre's path, metres. Each step is taken as a constant-curvature arc between

@@ -10,6 +10,13 @@
 // so the robot slides past a corner instead of stopping at it. v = 0 (turning in place) is always
 // safe for a disc robot, so a safe command always exists and v is never raised. It sees what the
 // scan sees: obstacles between beams, behind the scan or moving are not modelled.
+// Recovery (recovery_after > 0): a policy that keeps pushing into what the shield stops can hold
+// the robot in place for the rest of an episode. After `recovery_after` consecutive steps at which
+// the shield cut the policy's v below a tenth, the shield drives a recovery for `recovery_steps`
+// steps instead of the policy's command: it turns in place to the direction nearest the
+// observation's goal (or sub-goal) whose reading is at least `recovery_free` metres, then drives
+// that way at `recovery_speed`, every command still shielded (as Nav2's recovery behaviours take
+// over from a stuck controller).
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
 #include <string>
@@ -25,9 +32,13 @@ struct SafetyShieldConfig {
   /// Metres kept between the robot disc and every hit point. The default keeps the centre
   /// 0.145 m from every point, beyond the paper's collision reading c_o = 0.13 m.
   double margin{0.04};
-  int speed_samples{8};      ///< v candidates from the command down to 0 (>= 1)
-  int steer_samples{0};      ///< other omega candidates over the robot's range (0: keep omega)
-  double steer_weight{1.0};  ///< cost of a full-range omega change relative to stopping
+  int speed_samples{8};        ///< v candidates from the command down to 0 (>= 1)
+  int steer_samples{0};        ///< other omega candidates over the robot's range (0: keep omega)
+  double steer_weight{1.0};    ///< cost of a full-range omega change relative to stopping
+  int recovery_after{0};       ///< steps held by the shield before a recovery (0: never)
+  int recovery_steps{15};      ///< steps a recovery lasts
+  double recovery_speed{0.1};  ///< m/s once facing the recovery direction
+  double recovery_free{0.6};   ///< metres a reading needs to be a recovery direction
 
   void visit(FieldVisitor& v) {
     v.field("enabled", enabled);
@@ -36,6 +47,10 @@ struct SafetyShieldConfig {
     v.field("speed_samples", speed_samples, "count");
     v.field("steer_samples", steer_samples, "count");
     v.field("steer_weight", steer_weight, "cost weight");
+    v.field("recovery_after", recovery_after, "steps (0 = never)");
+    v.field("recovery_steps", recovery_steps, "steps");
+    v.field("recovery_speed", recovery_speed, "m/s");
+    v.field("recovery_free", recovery_free, "m");
   }
 };
 /// Throws InputError naming `source` and the key (shield.<key>) for out-of-range values.
@@ -54,9 +69,14 @@ class SafetyShield {
   /// The command to send: `command`, or the nearest safe command (above) where it is not safe.
   /// `current_v` is the robot's velocity now (m/s; it matters only with an acceleration limit).
   /// Throws InputError when the reading count differs from the lidar's. No allocation.
+  /// With recovery_after > 0 it also keeps the count of held steps and may send a recovery.
   Action filter(const Observation& obs, Action command, double current_v = 0.0);
-  /// Steps since construction at which filter() changed the command.
+  /// Forgets held steps and any recovery under way (a new episode or goal).
+  void reset();
+  /// Steps since construction at which filter() changed the command (recovery steps included).
   long interventions() const { return interventions_; }
+  /// Recoveries started since construction.
+  long recoveries() const { return recoveries_; }
   /// True if (omega, v) keeps the clearance over the horizon against the last filter()'s scan.
   bool safe(double omega, double v) const;
 
@@ -64,15 +84,23 @@ class SafetyShield {
   /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
   /// started now, held for the horizon, then braking at the acceleration limit (if any).
   double arc_clearance(double omega, double v) const;
+  /// The shield proper: `command` or the nearest safe command.
+  Action limit(const Observation& obs, Action command, double current_v);
+  /// The recovery's command for this step (before limit()).
+  Action recovery_command(const Observation& obs);
   RobotConfig robot_;
   double range_cutoff_;
   double dt_;
   SafetyShieldConfig config_;
-  std::vector<double> beam_cos_, beam_sin_;
+  std::vector<double> beam_angle_, beam_cos_, beam_sin_;
   std::vector<double> hit_x_, hit_y_;  ///< hit points of the current scan, robot frame
+  std::vector<double> all_x_, all_y_;  ///< every hit point, out of reach too (recovery)
   int hits_{0};
   double required_{0.0};  ///< metres, centre to every hit point, for the last filter()
   long interventions_{0};
+  long recoveries_{0};
+  int held_{0};        ///< consecutive steps the shield cut the policy's v below a tenth
+  int recovering_{0};  ///< steps of the recovery under way still to send
 };
 
 /// A policy with the shield after it: act() returns the shielded command and tells the inner
@@ -88,12 +116,15 @@ class ShieldedPolicy : public Policy {
   bool required_lidar(LidarConfig& lidar) const override { return inner_.required_lidar(lidar); }
   /// Steps since the last reset() at which the shield changed the command.
   int episode_interventions() const { return episode_interventions_; }
+  /// Recoveries since the last reset().
+  int episode_recoveries() const { return episode_recoveries_; }
 
  private:
   Policy& inner_;
   SafetyShield shield_;
   Action last_{};
   int episode_interventions_{0};
+  int episode_recoveries_{0};
 };
 
 }  // namespace sacnav

@@ -99,7 +99,9 @@ class ControlCore {
   bool shutdown_{false};
   Action previous_;  // last command, for acceleration limits
   PlanFollower plan_;
-  SafetyShield shield_;  // used with config_.shield.enabled
+  std::vector<double> sector_cos_, sector_sin_;  // sector directions, robot frame
+  std::vector<double> hit_x_, hit_y_;            // the sectors' hit points (line of sight)
+  SafetyShield shield_;                          // used with config_.shield.enabled
 };
 
 }  // namespace sacnav

@@ -39,6 +39,9 @@ struct PlannerNodeConfig {
   std::string goal_topic{"move_base_simple/goal"};
   std::string plan_topic{"plan"};  ///< optional nav_msgs/Path from a global planner
   double plan_lookahead{1.0};      ///< metres along the plan to the policy's sub-goal
+  /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
+  /// (PlanFollower::visible_subgoal), < 0: off.
+  double plan_sight_margin{-1.0};
   std::string cmd_vel_topic{"cmd_vel"};
   std::string status_topic{"sacnav/status"};
   std::string path_topic{"sacnav/path"};
@@ -64,6 +67,7 @@ struct PlannerNodeConfig {
     v.field("goal_topic", goal_topic);
     v.field("plan_topic", plan_topic);
     v.field("plan_lookahead", plan_lookahead, "m");
+    v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
     v.field("cmd_vel_topic", cmd_vel_topic);
     v.field("status_topic", status_topic);
     v.field("path_topic", path_topic);
