@@ -7,7 +7,7 @@
 #   tools/evaluate-generalization.sh runs/eval models/generalist.sacnav models/generalist-paper-obs.sacnav
 # PLANNERS="" skips the classical baselines (default "dwa apf"); SACNAV names the binary;
 # SHIELD=FILE evaluates everything behind the safety shield of that eval config (e.g.
-# configs/eval/shield.yaml), results under <name>-shield-<set>.
+# configs/eval/shield.yaml), results under <name>-<file name>-<set> (e.g. -shield-, -deploy-).
 set -euo pipefail
 out=${1:?usage: tools/evaluate-generalization.sh OUT [POLICY...]}
 shift
@@ -21,7 +21,7 @@ run() {  # name set tag args...
     test) folder=scenarios/test sampled=2 ;;
     paper) folder=scenarios/paper sampled=50 ;;
   esac
-  local dir=$out/$name${SHIELD:+-shield}-$set$tag
+  local dir=$out/$name${SHIELD:+-$(basename "$SHIELD" .yaml)}-$set$tag
   [ -f "$dir/eval.json" ] && return 0
   nice -n 8 "$S" eval "$@" ${SHIELD:+--eval-config "$SHIELD"} --scenario "$folder" --episodes 1 --sampled $sampled --seed 1000 \
     --env-config $env_config --no-trajectories --out "$dir" > "$dir.log"

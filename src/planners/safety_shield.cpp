@@ -122,7 +122,8 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
     return sent;
   }
   const Action sent = limit(obs, command, current_v);
-  const bool held = command.v > 0.02 * robot_.v_max && sent.v < 0.1 * command.v;
+  // Held: barely moving (the shield's doing or the policy's own), however it turns.
+  const bool held = sent.v < 0.1 * robot_.v_max;
   held_ = held ? held_ + 1 : 0;
   if (held_ >= config_.recovery_after) {
     held_ = 0;

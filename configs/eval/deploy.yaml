@@ -1,0 +1,9 @@
+# The generalist as deployed (docs/GENERALIZATION.md "As deployed"), chosen on validation worlds
+# (seed 2000 on generator seeds 500000- and 700000-, never the test set): the safety shield of
+# configs/eval/shield.yaml with its recovery (after 10 steps barely moving, 1 s), and with
+# --global-plan shortest the sub-goal kept in the scan's line of sight (0.05 m beyond the radius).
+#   sacnav eval --policy models/generalist.sacnav --eval-config configs/eval/deploy.yaml ...
+#   SHIELD=configs/eval/deploy.yaml tools/evaluate-generalization.sh OUT POLICY...
+shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0,
+         recovery_after: 10}
+plan_sight_margin: 0.05
