@@ -13,8 +13,12 @@ lidar:
   angle_max_deg: 176.66666666666669  # -180 + 107 * 360 / 108
   range_max: 3.5
 # Sub-goal distance along a global plan on the plan topic (nav_msgs/Path), as in
-# `sacnav eval --global-plan shortest`.
+# `sacnav eval --global-plan shortest`; the sub-goal kept where the scan shows a straight, clear
+# line to it (0.05 m beyond the radius), as in configs/eval/deploy.yaml.
 plan_lookahead: 1.0
-# The safety shield of configs/eval/shield.yaml (docs/PLANNERS.md "Safety shield"): with it the
-# generalist's test-set evaluation has no collision (docs/GENERALIZATION.md "Safety shield").
-shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0}
+plan_sight_margin: 0.05
+# The safety shield with its recovery, as in configs/eval/deploy.yaml (docs/PLANNERS.md "Safety
+# shield", docs/GENERALIZATION.md "As deployed"): the shield keeps the robot off obstacles; after
+# 10 control steps (1 s) barely moving it turns toward the free direction nearest the goal.
+shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0,
+         recovery_after: 10}

@@ -252,6 +252,18 @@ TEST(Evaluate, ShieldTurnsAWallCollisionIntoATimeoutAndCountsItsSteps) {
   EXPECT_EQ(j["config"]["shield"]["steer_samples"].get<int>(), config.shield.steer_samples);
   EXPECT_GT(j["episodes"][0]["metrics"]["shield_steps"].get<int>(), 100);
   EXPECT_GT(j["summary"]["fixed"]["shield_fraction"]["mean"].get<double>(), 0.5);
+  EXPECT_EQ(j["episodes"][0]["metrics"]["shield_recoveries"].get<int>(), 0);
+  // With recovery the held robot is turned away from the wall: recoveries are counted, recorded,
+  // and the robot still never collides.
+  EvalConfig recovering = config;
+  recovering.shield.recovery_after = 10;
+  const EvalResult freed = evaluate(wall, policy, env, recovering);
+  EXPECT_GT(freed.episodes[0].metrics.shield_recoveries, 0);
+  EXPECT_NE(freed.episodes[0].metrics.outcome, Outcome::kCollision);
+  const auto jf = nlohmann::json::parse(eval_result_to_json(freed));
+  EXPECT_EQ(jf["config"]["shield"]["recovery_after"].get<int>(), 10);
+  EXPECT_EQ(jf["episodes"][0]["metrics"]["shield_recoveries"].get<int>(),
+            freed.episodes[0].metrics.shield_recoveries);
   // A margin that lets the centre come closer than the collision reading is refused.
   config.shield.margin = 0.01;
   try {
