@@ -354,12 +354,8 @@ class RecordingPolicy final : public Policy {
   std::string name() const override { return "recording"; }
 };
 
-TEST(ControlCorePlan, PolicySeesTheSubgoalAndTheGoalIsThePlansEnd) {
-  PlannerNodeConfig config;
-  config.plan_lookahead = 0.5;
-  RecordingPolicy policy;
-  ControlCore core(config, policy);
-  std::vector<float> ranges(360, 2.0f);
+/// A 360-beam scan, 1 deg apart from -180 deg, over `ranges` (which must outlive it).
+LaserScanView full_circle_scan(const std::vector<float>& ranges) {
   LaserScanView scan;
   scan.angle_min = -kPi;
   scan.angle_increment = 2.0 * kPi / 360.0;
@@ -367,6 +363,16 @@ TEST(ControlCorePlan, PolicySeesTheSubgoalAndTheGoalIsThePlansEnd) {
   scan.range_max = 3.5;
   scan.ranges = ranges.data();
   scan.count = ranges.size();
+  return scan;
+}
+
+TEST(ControlCorePlan, PolicySeesTheSubgoalAndTheGoalIsThePlansEnd) {
+  PlannerNodeConfig config;
+  config.plan_lookahead = 0.5;
+  RecordingPolicy policy;
+  ControlCore core(config, policy);
+  std::vector<float> ranges(360, 2.0f);
+  const LaserScanView scan = full_circle_scan(ranges);
   ASSERT_EQ(core.on_scan(scan, 0.0, 0.0), ScanCheck::kOk);
   core.on_odom({0.0, 0.0, 0.0}, 0.0);
   // A detour: up 1 m, then across to (2, 1), then down to the goal (2, 0).
@@ -397,13 +403,7 @@ TEST(ControlCorePlan, LineOfSightSubgoalStaysWhereTheScanShowsAClearLine) {
   // along it, (1, 0.5), from a straight drive.
   std::vector<float> ranges(360, 3.0f);
   for (int i = 180 + 35; i <= 180 + 60; ++i) ranges[static_cast<std::size_t>(i)] = 0.8f;
-  LaserScanView scan;
-  scan.angle_min = -kPi;
-  scan.angle_increment = 2.0 * kPi / 360.0;
-  scan.range_min = 0.12;
-  scan.range_max = 3.5;
-  scan.ranges = ranges.data();
-  scan.count = ranges.size();
+  const LaserScanView scan = full_circle_scan(ranges);
   const auto seen_with = [&](double margin) {
     PlannerNodeConfig config;
     config.plan_lookahead = 1.5;
