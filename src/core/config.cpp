@@ -5,6 +5,8 @@
 #include <unistd.h>
 #include <yaml-cpp/eventhandler.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -375,6 +377,42 @@ std::string YamlWriter::str() const {
   return std::string(out.c_str()) + "\n";
 }
 
+/// Writes the fields into a JSON object, sections as nested objects.
+class JsonWriter final : public FieldVisitor {
+ public:
+  JsonWriter() { stack_.push_back(&root_); }
+  void field(const char* key, double& value, const char*) override {
+    (*stack_.back())[key] = value;
+  }
+  void field(const char* key, int& value, const char*) override { (*stack_.back())[key] = value; }
+  void field(const char* key, std::int64_t& value, const char*) override {
+    (*stack_.back())[key] = value;
+  }
+  void field(const char* key, bool& value) override { (*stack_.back())[key] = value; }
+  void field(const char* key, std::string& value) override { (*stack_.back())[key] = value; }
+  void field(const char* key, std::vector<int>& value, const char*) override {
+    (*stack_.back())[key] = value;
+  }
+  void field(const char* key, std::vector<double>& value, const char*) override {
+    (*stack_.back())[key] = value;
+  }
+  bool begin_section(const char* key) override {
+    nlohmann::json& child = (*stack_.back())[key];
+    child = nlohmann::json::object();
+    stack_.push_back(&child);
+    return true;
+  }
+  void end_section() override { stack_.pop_back(); }
+  void choice(const char* key, std::string& value, const std::vector<std::string>&) override {
+    (*stack_.back())[key] = value;
+  }
+  std::string str() const { return root_.dump(); }
+
+ private:
+  nlohmann::json root_ = nlohmann::json::object();
+  std::vector<nlohmann::json*> stack_;
+};
+
 }  // namespace detail
 
 void read_yaml_text(const std::string& text, const std::string& source,
@@ -391,6 +429,12 @@ void read_yaml_file(const std::string& path, const std::function<void(FieldVisit
 
 std::string write_yaml_text(const std::function<void(FieldVisitor&)>& visit) {
   detail::YamlWriter writer;
+  visit(writer);
+  return writer.str();
+}
+
+std::string write_json_text(const std::function<void(FieldVisitor&)>& visit) {
+  detail::JsonWriter writer;
   visit(writer);
   return writer.str();
 }

@@ -246,10 +246,8 @@ void NavEnv::update_observation() {
       const int hits = scan_hit_points(state_.pose, state_.ranges.data(), g.beam_cos.data(),
                                        g.beam_sin.data(), static_cast<int>(state_.ranges.size()),
                                        scenario_->lidar.range_max, hit_x_.data(), hit_y_.data());
-      const double clearance = scenario_->robot.radius + plan_sight_margin_;
-      target = plan_.visible_subgoal(p, lookahead, [&](Vec2 q) {
-        return line_clear_of_points(p, q, hit_x_.data(), hit_y_.data(), hits, clearance);
-      });
+      target = plan_.subgoal_in_sight(p, lookahead, hit_x_.data(), hit_y_.data(), hits,
+                                      scenario_->robot.radius + plan_sight_margin_);
     } else {
       target = plan_.subgoal(p, lookahead);
     }

@@ -71,6 +71,12 @@ Vec2 PlanFollower::subgoal(Vec2 p, double lookahead, double window) {
   return point_at(progress_ + lookahead);
 }
 
+Vec2 PlanFollower::subgoal_in_sight(Vec2 p, double lookahead, const double* x, const double* y,
+                                    int n, double clearance) {
+  return visible_subgoal(p, lookahead,
+                         [&](Vec2 q) { return line_clear_of_points(p, q, x, y, n, clearance); });
+}
+
 int scan_hit_points(Pose2 pose, const double* ranges, const double* beam_cos,
                     const double* beam_sin, int n, double range_max, double* x, double* y) {
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);

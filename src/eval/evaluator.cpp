@@ -359,17 +359,7 @@ json config(const EvalConfig& c) {
           {"plan_clearance", c.plan_clearance},
           {"plan_min_lookahead", c.plan_min_lookahead},
           {"plan_sight_margin", c.plan_sight_margin},
-          {"shield",
-           {{"enabled", c.shield.enabled},
-            {"horizon", c.shield.horizon},
-            {"margin", c.shield.margin},
-            {"speed_samples", c.shield.speed_samples},
-            {"steer_samples", c.shield.steer_samples},
-            {"steer_weight", c.shield.steer_weight},
-            {"recovery_after", c.shield.recovery_after},
-            {"recovery_steps", c.shield.recovery_steps},
-            {"recovery_speed", c.shield.recovery_speed},
-            {"recovery_free", c.shield.recovery_free}}},
+          {"shield", json::parse(config_to_json(c.shield))},
           {"interval_mean", "percentile bootstrap of the mean"},
           {"interval_rate", "Wilson score"}};
 }

@@ -115,16 +115,14 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
   if (config_.recovery_after == 0) return limit(obs, command, current_v);
   if (recovering_ > 0) {
     --recovering_;
-    ++interventions_;
     const long before = interventions_;
     const Action sent = limit(obs, recovery_command(obs), current_v);
-    interventions_ = before;  // one intervention per step
+    interventions_ = before + 1;  // a recovery step counts once, shielded further or not
     return sent;
   }
   const Action sent = limit(obs, command, current_v);
   // Held: barely moving (the shield's doing or the policy's own), however it turns.
-  const bool held = sent.v < 0.1 * robot_.v_max;
-  held_ = held ? held_ + 1 : 0;
+  held_ = sent.v < 0.1 * robot_.v_max ? held_ + 1 : 0;
   if (held_ >= config_.recovery_after) {
     held_ = 0;
     recovering_ = config_.recovery_steps;
@@ -136,14 +134,9 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
 Action SafetyShield::recovery_command(const Observation& obs) {
   // The direction nearest the goal's along which the robot disc can drive recovery_free metres
   // keeping the margin from every hit point; none: turn toward the goal in place.
-  int points = 0;
-  for (std::size_t k = 0; k < beam_angle_.size(); ++k) {
-    const double r = obs.ranges[k];
-    if (!(r >= 0.0) || !(r < range_cutoff_)) continue;
-    all_x_[points] = r * beam_cos_[k];
-    all_y_[points] = r * beam_sin_[k];
-    ++points;
-  }
+  const int points = scan_hit_points({}, obs.ranges.data(), beam_cos_.data(), beam_sin_.data(),
+                                     static_cast<int>(beam_cos_.size()), range_cutoff_,
+                                     all_x_.data(), all_y_.data());
   const double clearance = robot_.radius + config_.margin;
   double heading = obs.goal_angle;
   double best = std::numeric_limits<double>::infinity();

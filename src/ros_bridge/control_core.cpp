@@ -158,10 +158,8 @@ ControlOutput ControlCore::tick(double now) {
           scan_hit_points(pose_, observation_.ranges.data(), sector_cos_.data(), sector_sin_.data(),
                           static_cast<int>(observation_.ranges.size()),
                           converter_.layout().range_cap, hit_x_.data(), hit_y_.data());
-      const double clearance = config_.robot.radius + config_.plan_sight_margin;
-      target = plan_.visible_subgoal(p, config_.plan_lookahead, [&](Vec2 q) {
-        return line_clear_of_points(p, q, hit_x_.data(), hit_y_.data(), hits, clearance);
-      });
+      target = plan_.subgoal_in_sight(p, config_.plan_lookahead, hit_x_.data(), hit_y_.data(), hits,
+                                      config_.robot.radius + config_.plan_sight_margin);
     } else if (plan_.active()) {
       target = plan_.subgoal(p, config_.plan_lookahead);
     }
@@ -200,9 +198,9 @@ ControlOutput ControlCore::tick(double now) {
   }
   // The shield reads the sectors the policy reads (each the minimum of its beams).
   if (config_.shield.enabled) {
-    const Action shielded = shield_.filter(observation_, out.command, previous_.v);
-    out.shielded = shielded.v < out.command.v;
-    out.command = shielded;
+    const long before = shield_.interventions();
+    out.command = shield_.filter(observation_, out.command, previous_.v);
+    out.shielded = shield_.interventions() != before;
   }
   policy_.executed(out.command);
   out.state = ControlState::kDriving;

@@ -35,6 +35,22 @@ TEST(Config, RoundTripKeepsEveryField) {
   EXPECT_EQ(config_to_yaml(back), text);
 }
 
+TEST(Config, JsonHoldsEveryFieldAndNestedSections) {
+  EnvConfig config;
+  config.reward.preset = RewardPreset::kGeodesic;
+  config.reward.goal_reward = 12.5;
+  config.start_goal = StartGoalMode::kSampled;
+  config.max_steps = 321;
+  config.require_reachable = true;
+  const std::string json = config_to_json(config);
+  EXPECT_EQ(json.front(), '{');
+  EXPECT_NE(json.find("\"reward\":{"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"preset\":\"geodesic\""), std::string::npos) << json;
+  // JSON is YAML: it reads back as the same config, field for field.
+  const EnvConfig back = config_from_yaml_text<EnvConfig>(json, "json");
+  EXPECT_EQ(config_to_yaml(back), config_to_yaml(config));
+}
+
 TEST(Config, EmptyDocumentKeepsDefaults) {
   const RobotConfig robot = config_from_yaml_text<RobotConfig>("", "empty");
   EXPECT_DOUBLE_EQ(robot.radius, RobotConfig{}.radius);

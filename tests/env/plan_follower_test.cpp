@@ -50,11 +50,16 @@ TEST(PlanFollower, SinglePointAndRepeatedPoints) {
   EXPECT_FALSE(f.active());
 }
 
-TEST(NavEnvPlan, ObservationSeesTheSubgoalEpisodeEndsAtTheGoal) {
-  auto scenario = std::make_shared<const Scenario>(parse_scenario(
+/// A 4 x 4 m arena without obstacles, start (-1, 0) facing +x, goal (1, 0).
+std::shared_ptr<const Scenario> open_scene() {
+  return std::make_shared<const Scenario>(parse_scenario(
       "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.0, y: 0.0, yaw: 0.0}\n"
       "goal: {x: 1.0, y: 0.0}\nobstacles: []\n",
       "t.yaml"));
+}
+
+TEST(NavEnvPlan, ObservationSeesTheSubgoalEpisodeEndsAtTheGoal) {
+  const auto scenario = open_scene();
   NavEnv env(scenario, EnvConfig{});
   env.reset(0);
   // A detour plan: up, across, down.
@@ -69,10 +74,7 @@ TEST(NavEnvPlan, ObservationSeesTheSubgoalEpisodeEndsAtTheGoal) {
 }
 
 TEST(NavEnvPlan, SpeedScaledLookaheadAimsNearWhenSlow) {
-  auto scenario = std::make_shared<const Scenario>(parse_scenario(
-      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.0, y: 0.0, yaw: 0.0}\n"
-      "goal: {x: 1.0, y: 0.0}\nobstacles: []\n",
-      "t.yaml"));
+  const auto scenario = open_scene();
   NavEnv env(scenario, EnvConfig{});
   env.reset(0);
   // At rest: the minimum lookahead, 0.3 m up the first leg.

@@ -363,6 +363,7 @@ TEST(Trainer, ShieldedRunEvaluatesShieldedAndMarksThePolicyFile) {
   c.eval_every = 1;
   c.shield.enabled = true;
   c.shield.steer_samples = 5;
+  c.shield.recovery_after = 7;  // recovery in training: held counts start again each episode
   const std::string dir = run_dir("nav_shield");
   ASSERT_EQ(train(c, options_for(dir)), TrainStatus::kFinished);
   const auto eval = nlohmann::json::parse(bytes_of(dir + "/eval.json"));
@@ -370,6 +371,7 @@ TEST(Trainer, ShieldedRunEvaluatesShieldedAndMarksThePolicyFile) {
   const PolicyFile file = load_policy_file(dir + "/policy.sacnav");
   const auto meta = nlohmann::json::parse(file.metadata_json);
   EXPECT_EQ(meta.at("shield").at("steer_samples").get<int>(), 5);
+  EXPECT_EQ(meta.at("shield").at("recovery_after").get<int>(), 7);  // the whole shield config
   // Without the shield the file says nothing about one.
   c.shield = SafetyShieldConfig{};
   const std::string plain = run_dir("nav_no_shield");

@@ -64,6 +64,9 @@ void read_yaml_text(const std::string& text, const std::string& source,
 void read_yaml_file(const std::string& path, const std::function<void(FieldVisitor&)>& visit);
 /// Writes every field, nested sections as nested mappings, with units as comments.
 std::string write_yaml_text(const std::function<void(FieldVisitor&)>& visit);
+/// Writes every field as one JSON object (nested sections as nested objects), e.g. for the
+/// config records of eval.json and policy metadata.
+std::string write_json_text(const std::function<void(FieldVisitor&)>& visit);
 
 template <class T>
 T config_from_yaml_text(const std::string& text, const std::string& source, T defaults = T{}) {
@@ -79,6 +82,11 @@ template <class T>
 std::string config_to_yaml(const T& config) {
   T copy = config;
   return write_yaml_text([&](FieldVisitor& v) { copy.visit(v); });
+}
+template <class T>
+std::string config_to_json(const T& config) {
+  T copy = config;
+  return write_json_text([&](FieldVisitor& v) { copy.visit(v); });
 }
 
 /// Input limits (docs/RELIABILITY.md): larger input is an InputError, never an out-of-memory kill

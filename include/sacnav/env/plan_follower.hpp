@@ -39,6 +39,12 @@ class PlanFollower {
     return far;
   }
 
+  /// visible_subgoal() judged on points (world frame, e.g. scan_hit_points()): a point is
+  /// visible when the robot disc, driven straight to it, keeps `clearance` metres (centre to
+  /// point) from every one of them (line_clear_of_points).
+  Vec2 subgoal_in_sight(Vec2 p, double lookahead, const double* x, const double* y, int n,
+                        double clearance);
+
   /// Metres of path from its start to the last projection.
   double progress() const { return progress_; }
   double length() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }

@@ -10,13 +10,13 @@
 // so the robot slides past a corner instead of stopping at it. v = 0 (turning in place) is always
 // safe for a disc robot, so a safe command always exists and v is never raised. It sees what the
 // scan sees: obstacles between beams, behind the scan or moving are not modelled.
-// Recovery (recovery_after > 0): a policy that keeps pushing into what the shield stops can hold
-// the robot in place for the rest of an episode. After `recovery_after` consecutive steps at which
-// the shield cut the policy's v below a tenth, the shield drives a recovery for `recovery_steps`
-// steps instead of the policy's command: it turns in place to the direction nearest the
-// observation's goal (or sub-goal) whose reading is at least `recovery_free` metres, then drives
-// that way at `recovery_speed`, every command still shielded (as Nav2's recovery behaviours take
-// over from a stuck controller).
+// Recovery (recovery_after > 0): a policy that keeps pushing into what the shield stops, or that
+// stands still, can hold the robot in place for the rest of an episode. After `recovery_after`
+// consecutive steps at which the sent v was below a tenth of v_max, the shield drives a recovery
+// for `recovery_steps` steps instead of the policy's command: it turns in place to the beam
+// direction nearest the observation's goal (or sub-goal) along which the robot disc can drive
+// `recovery_free` metres keeping the margin, then drives that way at `recovery_speed`, every
+// command still shielded (as Nav2's recovery behaviours take over from a stuck controller).
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
 #include <string>
@@ -35,10 +35,10 @@ struct SafetyShieldConfig {
   int speed_samples{8};        ///< v candidates from the command down to 0 (>= 1)
   int steer_samples{0};        ///< other omega candidates over the robot's range (0: keep omega)
   double steer_weight{1.0};    ///< cost of a full-range omega change relative to stopping
-  int recovery_after{0};       ///< steps held by the shield before a recovery (0: never)
+  int recovery_after{0};       ///< steps barely moving before a recovery (0: never)
   int recovery_steps{15};      ///< steps a recovery lasts
   double recovery_speed{0.1};  ///< m/s once facing the recovery direction
-  double recovery_free{0.6};   ///< metres a reading needs to be a recovery direction
+  double recovery_free{0.6};   ///< metres of clear straight travel a recovery direction needs
 
   void visit(FieldVisitor& v) {
     v.field("enabled", enabled);
@@ -99,7 +99,7 @@ class SafetyShield {
   double required_{0.0};  ///< metres, centre to every hit point, for the last filter()
   long interventions_{0};
   long recoveries_{0};
-  int held_{0};        ///< consecutive steps the shield cut the policy's v below a tenth
+  int held_{0};        ///< consecutive steps at which the sent v was below v_max / 10
   int recovering_{0};  ///< steps of the recovery under way still to send
 };
 

@@ -32,7 +32,7 @@ struct ControlOutput {
   bool stale_scan{true};
   bool stale_odom{true};
   bool collision_risk{false};  ///< min_range is below collision_risk_distance
-  bool shielded{false};        ///< the safety shield lowered the policy's v (shield.enabled)
+  bool shielded{false};        ///< the safety shield changed the policy's command (shield.enabled)
   double goal_distance{-1.0};  ///< metres, -1 without goal or odometry
   /// metres, smallest reading in the policy's field of view (ScanConverter::convert's `nearest`:
   /// every beam within half a sector spacing of a sector centre, even with narrow sectors), -1

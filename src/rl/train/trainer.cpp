@@ -344,13 +344,7 @@ class Run {
                            {"episodes", p_.episodes_done},  {"updates", agent_->updates()},
                            {"total_steps", p_.total_steps}, {"commit", options_.commit}};
     if (config_.shield.enabled) {  // deploy behind the same shield (sacnav eval warns otherwise)
-      const SafetyShieldConfig& s = config_.shield;
-      meta["shield"] = {{"enabled", true},
-                        {"horizon", s.horizon},
-                        {"margin", s.margin},
-                        {"speed_samples", s.speed_samples},
-                        {"steer_samples", s.steer_samples},
-                        {"steer_weight", s.steer_weight}};
+      meta["shield"] = nlohmann::json::parse(config_to_json(config_.shield));
     }
     collect_->env(0).describe(file);
     file.metadata_json = meta.dump();

@@ -76,6 +76,15 @@ void NavTrainingEnv::reset() {
   // One world: the env's stream is exactly the single-scene trainer's.
   if (worlds_.size() > 1) env_.set_scenario(worlds_[env_.rng().below(worlds_.size())]);
   env_.reset();
+  if (shield_config_.enabled) {  // the world's shield (its robot and sensor), fresh per episode
+    std::unique_ptr<SafetyShield>& shield = shields_[&env_.scenario()];
+    if (!shield) {
+      const Scenario& s = env_.scenario();
+      shield = std::make_unique<SafetyShield>(s.robot, s.lidar, s.sim.dt, shield_config_);
+    }
+    shield_ = shield.get();
+    shield_->reset();
+  }
   // Training with sub-goals: the draw only exists when enabled, so other runs keep their stream.
   const EnvConfig& c = env_.config();
   if (c.plan_probability > 0.0 && env_.rng().uniform(0.0, 1.0) < c.plan_probability) {
@@ -134,14 +143,7 @@ TrainingEnv::Step NavTrainingEnv::step(const float* action) {
   Action command;
   command.omega = scale(action[0], robot.omega_min, robot.omega_max);
   command.v = scale(action[1], robot.v_min, robot.v_max);
-  if (shield_config_.enabled) {
-    std::unique_ptr<SafetyShield>& shield = shields_[&env_.scenario()];
-    if (!shield) {
-      const Scenario& s = env_.scenario();
-      shield = std::make_unique<SafetyShield>(s.robot, s.lidar, s.sim.dt, shield_config_);
-    }
-    command = shield->filter(env_.observation(), command, env_.state().v);
-  }
+  if (shield_ != nullptr) command = shield_->filter(env_.observation(), command, env_.state().v);
   const StepResult r = env_.step(command);
   Step s;
   s.reward = r.reward;

@@ -94,6 +94,7 @@ class NavTrainingEnv : public TrainingEnv {
   std::map<const Scenario*, std::unique_ptr<GlobalPlanner>> planners_;
   SafetyShieldConfig shield_config_;
   std::map<const Scenario*, std::unique_ptr<SafetyShield>> shields_;  ///< per world, first use
+  SafetyShield* shield_{nullptr};  ///< the current world's (set by reset(), with the shield on)
 };
 
 }  // namespace sacnav
