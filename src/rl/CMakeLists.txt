@@ -17,6 +17,7 @@ add_library(sacnav_rl
   agents/td3_agent.cpp
   train/algorithms.cpp
   train/train_config.cpp
+  train/curriculum.cpp
   train/training_env.cpp
   train/checkpoint.cpp
   train/n_step.cpp

@@ -25,7 +25,8 @@ const char* const kNewKeys[] = {"eval_sampled",
                                 "sac.critic_layer_norm",
                                 "nav.plan_probability",
                                 "nav.plan_lookahead",
-                                "nav.plan_clearance"};
+                                "nav.plan_clearance",
+                                "curriculum"};
 
 // The lines of `key` (a line "key:" at `indent` and the deeper-indented lines after it) in a
 // block-style YAML text, as [begin, end) offsets; begin == npos if absent.

@@ -34,6 +34,7 @@ void TrainConfig::visit(FieldVisitor& v) {
   v.section("worlds", worlds);
   v.section("eval_worlds", eval_worlds);
   v.section("shield", shield);
+  v.section("curriculum", curriculum);
 }
 
 namespace {
@@ -128,6 +129,10 @@ void validate_train_config(const TrainConfig& c, const std::string& source) {
   }
   if (c.env == "nav") validate_env_config(c.nav, source);
   validate_safety_shield_config(c.shield, source);
+  validate_curriculum_config(c.curriculum, source);
+  if (c.curriculum.enabled && c.env != "nav") {
+    bad("curriculum.enabled", "true", "a world curriculum needs env nav");
+  }
 }
 
 TrainConfig load_run_config(const std::string& out_dir) {

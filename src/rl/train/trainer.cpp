@@ -136,13 +136,16 @@ class Run {
     const std::uint64_t eval_seed = root.next_u64();
     for (int i = 1; i < config_.envs; ++i) env_seeds.push_back(root.next_u64());
     if (config_.env == "nav") worlds_ = load_training_worlds(config_);
+    if (config_.curriculum.enabled) curriculum_ = make_curriculum();
     std::vector<std::unique_ptr<TrainingEnv>> envs;
     for (const std::uint64_t seed : env_seeds) {
       if (config_.env == "pendulum") {
         envs.push_back(std::make_unique<PendulumEnv>(seed));
       } else {
-        envs.push_back(
-            std::make_unique<NavTrainingEnv>(worlds_, config_.nav, seed, config_.shield));
+        auto env = std::make_unique<NavTrainingEnv>(worlds_, config_.nav, seed, config_.shield);
+        if (curriculum_) env->set_curriculum(curriculum_);
+        nav_envs_.push_back(env.get());
+        envs.push_back(std::move(env));
       }
     }
     evaluate_ = std::make_unique<training::EvaluateStep>(config_, eval_seed, worlds_);
@@ -198,6 +201,28 @@ class Run {
     return std::chrono::duration<double>(Clock::now() - t0).count();
   }
 
+  // The curriculum over the training worlds, sorted by their statistics (one shortest-path
+  // search per world, once per process).
+  std::shared_ptr<WorldCurriculum> make_curriculum() const {
+    if (worlds_.size() < 2) {
+      throw InputError(options_.config_source + ": curriculum.enabled = true: needs at least 2 " +
+                       "training worlds, the run has " + std::to_string(worlds_.size()));
+    }
+    std::vector<WorldStats> stats;
+    stats.reserve(worlds_.size());
+    for (const auto& world : worlds_) stats.push_back(world_stats(*world));
+    return std::make_shared<WorldCurriculum>(
+        world_difficulties(stats, config_.curriculum.difficulty), config_.curriculum);
+  }
+
+  // episodes.csv's columns after the loop's own: the replay's, then (with a curriculum) the
+  // number of easiest worlds environment i's episode was drawn among.
+  std::vector<std::pair<std::string, double>> extra_columns(int i) const {
+    std::vector<std::pair<std::string, double>> columns = replay_->columns();
+    if (curriculum_) columns.emplace_back("curriculum_worlds", nav_envs_[i]->drawn_among());
+    return columns;
+  }
+
   bool budget_reached() const {
     if (config_.episodes > 0 && p_.episodes_done >= config_.episodes) return true;
     if (config_.episodes == 0 && config_.steps > 0 && p_.total_steps >= config_.steps) return true;
@@ -213,7 +238,7 @@ class Run {
     write_file_atomic(dir_ + "/config.yaml", config_to_yaml(config_));
     if (worlds_.size() == 1)
       write_file_atomic(dir_ + "/scenario.yaml", scenario_to_yaml(*worlds_[0]));
-    write_file_atomic(dir_ + "/episodes.csv", training::episodes_header(replay_->columns()));
+    write_file_atomic(dir_ + "/episodes.csv", training::episodes_header(extra_columns(0)));
     write_file_atomic(dir_ + "/evals.csv", training::evals_header());
     meta_["seed"] = config_.seed;
     meta_["commit"] = options_.commit;
@@ -266,6 +291,14 @@ class Run {
     if (version == 2) write_rng_state(w, collect_->env(0).rng().state());
     p_.best.save(w);
     std::vector<char> blob;
+    if (curriculum_) {  // only with a curriculum: other runs keep their bytes
+      curriculum_->save(blob);
+      w.array(blob);
+      blob.clear();
+      std::vector<std::int32_t> drawn;
+      for (const NavTrainingEnv* env : nav_envs_) drawn.push_back(env->drawn_among());
+      w.array(drawn);
+    }
     agent_->save(blob);
     w.array(blob);
     blob.clear();
@@ -314,6 +347,12 @@ class Run {
     // Version 1 kept no best evaluation: the next evaluation starts the choice afresh.
     if (opened.version >= 2) p_.best.load(r);
     std::vector<char> blob;
+    std::vector<std::int32_t> drawn;
+    if (curriculum_) {
+      r.array(blob);
+      curriculum_->load(blob.data(), blob.size(), path + " (curriculum)");
+      r.array(drawn, n, "curriculum draws");
+    }
     r.array(blob);
     agent_->load(blob.data(), blob.size(), path + " (agent)");
     r.array(blob);
@@ -327,6 +366,8 @@ class Run {
     // and with them their n-step queues (their transitions are in the replay already).
     for (int i = 0; i < n; ++i) {
       const EpisodeInFlight& e = p_.episodes[i];
+      // An episode in flight draws its world among as many worlds as it first did.
+      if (e.in_episode && curriculum_) nav_envs_[i]->pin_next_draw(drawn[i]);
       if (e.in_episode) collect_->rebuild(i, e.start_rng, e.actions);
       collect_->env(i).rng().set_state(env_states[i]);
     }
@@ -472,8 +513,9 @@ class Run {
     rec.wall_time = p_.wall_time + seconds_since(part_start_);
     replay_->end_episode(rec.episode);
     rec.buffer_size = replay_->size();
-    rec.extra = replay_->columns();
+    rec.extra = extra_columns(i);
     append("episodes.csv", training::episode_row(rec));
+    if (curriculum_) curriculum_->record(rec.success);
     p_.recent_success.push_back(rec.success ? 1 : 0);
     if (p_.recent_success.size() > 20) p_.recent_success.pop_front();
     return rec;
@@ -592,6 +634,8 @@ class Run {
   std::unique_ptr<ExperienceReplay> replay_;
   std::unique_ptr<Agent> agent_;
   std::unique_ptr<training::CollectStep> collect_;
+  std::shared_ptr<WorldCurriculum> curriculum_;  ///< config.curriculum.enabled (env nav)
+  std::vector<NavTrainingEnv*> nav_envs_;        ///< the envs of collect_ (env nav)
   Batch batch_, actor_batch_;
   Progress p_;
   nlohmann::json meta_;

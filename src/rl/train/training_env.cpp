@@ -74,7 +74,14 @@ NavTrainingEnv::NavTrainingEnv(std::vector<std::shared_ptr<const Scenario>> worl
 
 void NavTrainingEnv::reset() {
   // One world: the env's stream is exactly the single-scene trainer's.
-  if (worlds_.size() > 1) env_.set_scenario(worlds_[env_.rng().below(worlds_.size())]);
+  if (curriculum_ && worlds_.size() > 1) {
+    drawn_among_ = pinned_ > 0 ? pinned_ : curriculum_->active();
+    pinned_ = 0;
+    env_.set_scenario(worlds_[curriculum_->draw(env_.rng(), drawn_among_)]);
+  } else if (worlds_.size() > 1) {
+    drawn_among_ = static_cast<int>(worlds_.size());
+    env_.set_scenario(worlds_[env_.rng().below(worlds_.size())]);
+  }
   env_.reset();
   if (shield_config_.enabled) {  // the world's shield (its robot and sensor), fresh per episode
     std::unique_ptr<SafetyShield>& shield = shields_[&env_.scenario()];

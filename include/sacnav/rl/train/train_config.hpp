@@ -10,6 +10,7 @@
 #include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/rl/agents/agents.hpp"
 #include "sacnav/rl/replay/replay_settings.hpp"
+#include "sacnav/rl/train/curriculum.hpp"
 #include "sacnav/worlds/generator.hpp"
 
 namespace sacnav {
@@ -92,6 +93,9 @@ struct TrainConfig : AgentSections {
   /// evaluations too. Off by default (sacnav/planners/safety_shield.hpp, docs/ALGORITHMS.md).
   SafetyShieldConfig shield;
   EvalWorldsConfig eval_worlds;  ///< held-out validation worlds for periodic evaluations
+  /// Easy-to-hard curriculum over the training worlds (sacnav/rl/train/curriculum.hpp). Off by
+  /// default.
+  CurriculumConfig curriculum;
 
   void visit(FieldVisitor& v);
 };

@@ -11,6 +11,7 @@
 #include "sacnav/eval/shortest_path.hpp"
 #include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
+#include "sacnav/rl/train/curriculum.hpp"
 #include "sacnav/rl/train/train_config.hpp"
 
 namespace sacnav {
@@ -86,6 +87,17 @@ class NavTrainingEnv : public TrainingEnv {
   void describe(PolicyFile& file) const override;
   NavEnv& env() { return env_; }
   int world_count() const { return static_cast<int>(worlds_.size()); }
+  /// From the next reset() on, worlds are drawn through `curriculum` (shared by the run's
+  /// environments; its record() is the trainer's): among its active() easiest worlds, still
+  /// one draw of the env's generator. Null: uniform over all worlds.
+  void set_curriculum(std::shared_ptr<const WorldCurriculum> curriculum) {
+    curriculum_ = std::move(curriculum);
+  }
+  /// The easiest-worlds count the last reset() drew among (0 before the first; resume state).
+  int drawn_among() const { return drawn_among_; }
+  /// Makes the next reset() draw among `count` worlds instead of the curriculum's active() (a
+  /// resumed episode in flight redraws as it first did).
+  void pin_next_draw(int count) { pinned_ = count; }
 
  private:
   std::vector<std::shared_ptr<const Scenario>> worlds_;
@@ -95,6 +107,8 @@ class NavTrainingEnv : public TrainingEnv {
   SafetyShieldConfig shield_config_;
   std::map<const Scenario*, std::unique_ptr<SafetyShield>> shields_;  ///< per world, first use
   SafetyShield* shield_{nullptr};  ///< the current world's (set by reset(), with the shield on)
+  std::shared_ptr<const WorldCurriculum> curriculum_;
+  int drawn_among_{0}, pinned_{0};
 };
 
 }  // namespace sacnav
