@@ -1,6 +1,6 @@
-// libFuzzer harness: the YAML config readers (FieldVisitor) and validators of EvalConfig,
-// GeneratorConfig, EnvConfig and (when built with it) TrainConfig. The first byte picks the
-// struct; a config that reads must write YAML that reads back to the same YAML.
+// libFuzzer harness: the YAML config readers (FieldVisitor) and validators of EnvConfig,
+// EvalConfig, GeneratorConfig and TrainConfig (sacnav::train_config, torch-free). The first byte
+// picks the struct; a config that reads must write YAML that reads back to the same YAML.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -9,10 +9,8 @@
 #include "sacnav/core/error.hpp"
 #include "sacnav/env/nav_env.hpp"
 #include "sacnav/eval/evaluator.hpp"
-#include "sacnav/worlds/generator.hpp"
-#ifdef SACNAV_FUZZ_TRAIN_CONFIG
 #include "sacnav/rl/train/train_config.hpp"
-#endif
+#include "sacnav/worlds/generator.hpp"
 
 namespace {
 
@@ -53,11 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       });
       break;
     default:
-#ifdef SACNAV_FUZZ_TRAIN_CONFIG
-      check<sacnav::TrainConfig>(text, [](const sacnav::TrainConfig&) {});
-#else
-      check<sacnav::EnvConfig>(text, [](const sacnav::EnvConfig&) {});
-#endif
+      check<sacnav::TrainConfig>(text, [](const sacnav::TrainConfig& c) {
+        sacnav::validate_train_config(c, "fuzz.yaml");
+      });
       break;
   }
   return 0;

@@ -1,7 +1,7 @@
 # Targets of fuzz/ (included by fuzz.cmake): the libFuzzer harnesses (docs/RELIABILITY.md).
 # Built by the `fuzz` preset only: clang-14, ASan + UBSan, the libraries instrumented with
 # -fsanitize=fuzzer-no-link, each harness linked with -fsanitize=fuzzer. LibTorch-free: the
-# harnesses use sacnav::core, sacnav::policy and sacnav::replay.
+# harnesses use sacnav::core, sacnav::policy, sacnav::replay and sacnav::train_config.
 set(SACNAV_FUZZ_HARNESSES scenario config policy replay scan)
 foreach(name ${SACNAV_FUZZ_HARNESSES})
   add_executable(fuzz_${name} ${CMAKE_CURRENT_LIST_DIR}/fuzz_${name}.cpp)
@@ -10,6 +10,7 @@ foreach(name ${SACNAV_FUZZ_HARNESSES})
 endforeach()
 target_link_libraries(fuzz_policy PRIVATE sacnav::policy)
 target_link_libraries(fuzz_replay PRIVATE sacnav::replay)
+target_link_libraries(fuzz_config PRIVATE sacnav::train_config)
 add_custom_target(fuzz_all)
 foreach(name ${SACNAV_FUZZ_HARNESSES})
   add_dependencies(fuzz_all fuzz_${name})

@@ -16,8 +16,6 @@ add_library(sacnav_rl
   agents/sac_agent.cpp
   agents/td3_agent.cpp
   train/algorithms.cpp
-  train/train_config.cpp
-  train/curriculum.cpp
   train/training_env.cpp
   train/checkpoint.cpp
   train/n_step.cpp
@@ -28,7 +26,7 @@ add_library(sacnav_rl
 )
 add_library(sacnav::rl ALIAS sacnav_rl)
 target_include_directories(sacnav_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sacnav_rl PUBLIC sacnav::core sacnav::policy sacnav::replay
+target_link_libraries(sacnav_rl PUBLIC sacnav::core sacnav::policy sacnav::replay sacnav::train_config
                       PRIVATE torch nlohmann_json::nlohmann_json $<BUILD_INTERFACE:sacnav_warnings>)
 set_target_properties(sacnav_rl PROPERTIES EXPORT_NAME rl OUTPUT_NAME sacnav_rl)
 install(TARGETS sacnav_rl EXPORT sacnavTargets)

@@ -1,5 +1,6 @@
 # Torch-free parts of the learner layer: the exported-policy loader used by `sacnav eval` and the
-# ROS node (sacnav::policy), and the replay storage (sacnav::replay, src/rl/replay.cmake).
+# ROS node (sacnav::policy), the replay storage (sacnav::replay, src/rl/replay.cmake) and the run
+# settings (sacnav::train_config, src/rl/train_config.cmake).
 # Included from src/rl/CMakeLists.txt; can also be included on its own where LibTorch is absent.
 add_library(sacnav_policy ${CMAKE_CURRENT_LIST_DIR}/mlp_policy.cpp)
 add_library(sacnav::policy ALIAS sacnav_policy)
@@ -11,4 +12,7 @@ install(TARGETS sacnav_policy EXPORT sacnavTargets)
 
 if(NOT TARGET sacnav_replay AND EXISTS ${CMAKE_CURRENT_LIST_DIR}/replay.cmake)
   include(${CMAKE_CURRENT_LIST_DIR}/replay.cmake)
+endif()
+if(NOT TARGET sacnav_train_config AND EXISTS ${CMAKE_CURRENT_LIST_DIR}/train_config.cmake)
+  include(${CMAKE_CURRENT_LIST_DIR}/train_config.cmake)
 endif()

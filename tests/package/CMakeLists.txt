@@ -20,7 +20,7 @@ target_compile_definitions(public_headers_test PRIVATE
 
 # No strong symbol defined in two object files of the installed libraries.
 set(sacnav_static_libraries "")
-foreach(library sacnav_core sacnav_policy sacnav_replay sacnav_rl sacnav_experiment)
+foreach(library sacnav_core sacnav_policy sacnav_replay sacnav_train_config sacnav_rl sacnav_experiment)
   if(TARGET ${library})
     list(APPEND sacnav_static_libraries $<TARGET_FILE:${library}>)
   endif()

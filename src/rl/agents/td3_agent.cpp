@@ -15,21 +15,6 @@
 
 namespace sacnav {
 
-void validate_td3_config(const Td3Config& c, const std::string& source) {
-  auto bad = [&](const char* key, double value, const char* why) {
-    throw InputError(source + ": td3." + key + " = " + std::to_string(value) + ": " + why);
-  };
-  if (!(c.policy_noise >= 0.0 && c.policy_noise <= 2.0))
-    bad("policy_noise", c.policy_noise, "must be in [0, 2]");
-  if (!(c.noise_clip >= 0.0 && c.noise_clip <= 2.0))
-    bad("noise_clip", c.noise_clip, "must be in [0, 2]");
-  if (c.policy_delay < 1 || c.policy_delay > 100)
-    bad("policy_delay", c.policy_delay, "must be in [1, 100]");
-  if (!(c.exploration_noise >= 0.0 && c.exploration_noise <= 2.0)) {
-    bad("exploration_noise", c.exploration_noise, "must be in [0, 2]");
-  }
-}
-
 namespace {
 
 using nn::Activations;
