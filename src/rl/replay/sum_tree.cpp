@@ -352,32 +352,23 @@ void SumTree::set_leaf_only(std::int64_t leaf, double priority) {
   leaf_[leaf] = stored_priority(priority);
 }
 
-void SumTree::recompute_node(int level, std::int64_t index) {
+int SumTree::update_nodes(int level, std::int64_t* index, int n) {
   const std::size_t l = std::size_t(level - 1);
-  double value;
+  float* min = track_min_ ? min_[l] : nullptr;
   if (level == 1) {
-    const float* children = leaf_ + index * kB;
-    value = leaf_total(children);
-    if (track_min_) min_[0][index] = min_positive16(children);
-  } else {
-    value = prefix_at(level - 1, index * kB + kB - 1);
-    if (track_min_) min_[l][index] = min16(min_[l - 1] + index * kB);
+    if (single(1))
+      return update_leaf_parents(leaf_, min, value_single_[0], prefix_single_[0], index, n);
+    return update_leaf_parents(leaf_, min, value_[0], prefix_[0], index, n);
   }
-  // A single-precision level sits on single-precision children: value is a float already.
+  const float* below_min = track_min_ ? min_[l - 1] : nullptr;
   if (single(level)) {
-    value_single_[l][index] = static_cast<float>(value);
-  } else {
-    value_[l][index] = value;
+    return update_level(prefix_single_[l - 1], below_min, value_single_[l], prefix_single_[l], min,
+                        index, n);
   }
-}
-
-void SumTree::recompute_group(int level, std::int64_t group) {
-  const std::size_t l = std::size_t(level - 1);
-  if (single(level)) {
-    node_prefix(value_single_[l] + group * kB, prefix_single_[l] + group * kB);
-  } else {
-    node_prefix(value_[l] + group * kB, prefix_[l] + group * kB);
+  if (single(level - 1)) {
+    return update_level(prefix_single_[l - 1], below_min, value_[l], prefix_[l], min, index, n);
   }
+  return update_level(prefix_[l - 1], below_min, value_[l], prefix_[l], min, index, n);
 }
 
 void SumTree::recompute_root() {
@@ -406,38 +397,25 @@ void SumTree::set_many(const std::int64_t* leaves, const double* priorities, int
     }
     // Level by level: each touched node from its children, then each touched sibling group's
     // prefix sums; the groups are the next level's touched nodes.
-    if (single(1)) {
-      n = update_leaf_parents(leaf_, min_.empty() ? nullptr : min_[0], value_single_[0],
-                              prefix_single_[0], index, n);
-    } else {
-      n = update_leaf_parents(leaf_, min_.empty() ? nullptr : min_[0], value_[0], prefix_[0], index,
-                              n);
-    }
-    for (int level = 2; level <= top; ++level) {
-      const std::size_t l = std::size_t(level - 1);
-      float* min = track_min_ ? min_[l] : nullptr;
-      const float* below_min = track_min_ ? min_[l - 1] : nullptr;
-      if (single(level)) {
-        n = update_level(prefix_single_[l - 1], below_min, value_single_[l], prefix_single_[l], min,
-                         index, n);
-      } else if (single(level - 1)) {
-        n = update_level(prefix_single_[l - 1], below_min, value_[l], prefix_[l], min, index, n);
-      } else {
-        n = update_level(prefix_[l - 1], below_min, value_[l], prefix_[l], min, index, n);
-      }
-    }
+    for (int level = 1; level <= top; ++level) n = update_nodes(level, index, n);
     recompute_root();
   }
 }
 
 void SumTree::rebuild() {
+  // set_many's path over every node, level by level: all nodes of a level (in chunks) before the
+  // level above. Nodes past the last group below are padding and stay 0.
+  constexpr int kChunk = 256;
+  std::int64_t index[kChunk];
   const int top = static_cast<int>(sizes_.size());
-  std::int64_t below = round_up(leaves_, kB);  // nodes of the level below
+  std::int64_t nodes = round_up(leaves_, kB) / kB;  // nodes of this level with children
   for (int level = 1; level <= top; ++level) {
-    // Nodes past the last group below are padding and stay 0.
-    for (std::int64_t index = 0; index < below / kB; ++index) recompute_node(level, index);
-    below = sizes_[std::size_t(level - 1)];
-    for (std::int64_t group = 0; group < below / kB; ++group) recompute_group(level, group);
+    for (std::int64_t first = 0; first < nodes; first += kChunk) {
+      const int n = static_cast<int>(std::min<std::int64_t>(kChunk, nodes - first));
+      for (int r = 0; r < n; ++r) index[r] = first + r;
+      update_nodes(level, index, n);
+    }
+    nodes = sizes_[std::size_t(level - 1)] / kB;  // the next level's: one per group of this one
   }
   recompute_root();
 }

@@ -75,10 +75,11 @@ class SumTree {
   double node(int level, std::int64_t index) const;
 
  private:
-  // Recomputes internal node `index` of level `level` (>= 1) from its 16 children (value, min).
-  void recompute_node(int level, std::int64_t index);
-  // Recomputes the prefix sums of sibling group `group` of level `level`.
-  void recompute_group(int level, std::int64_t group);
+  // The one recompute path (set_many and rebuild): the n nodes `index` of `level` (>= 1,
+  // no two adjacent equal) from their 16 children (value, min), then the prefix sums of their
+  // sibling groups; `index` is replaced by those groups (the touched nodes of the level above)
+  // and their count returned.
+  int update_nodes(int level, std::int64_t* index, int n);
   void recompute_root();
 
   // Internal levels 1 .. kSingleLevels hold floats (their groups sum at most 16^2 leaves, so
