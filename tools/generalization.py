@@ -16,6 +16,11 @@
       Seeds as the unit: per family (and overall) the success, collision, timeout and SPL of
       every seed's policy on the same episodes, and their mean over seeds with a 95 % Student-t
       interval (tools/report.py's mean_ci, clipped to [0, 1]), from multi-world eval.json files.
+
+  tools/generalization.py compare NAME:SEED=EVAL_JSON [NAME:SEED=EVAL_JSON ...]
+      Groups (algorithms, variants) side by side, seeds as the unit: per family (and overall) and
+      metric, each group's mean over its seeds with the 95 % Student-t interval and the per-seed
+      values, all on the same episodes (one eval.json per group and seed).
 """
 import argparse
 import csv
@@ -184,6 +189,38 @@ def seeds(args):
         print(f"| {fam} | {metric} | {cells} | {interval} |")
 
 
+def compare(args):
+    groups = {}  # name -> [(seed, groups of its eval.json)], in the order given
+    for item in args.results:
+        label, path = item.split("=", 1)
+        name, seed = label.rsplit(":", 1) if ":" in label else (label, "1")
+        groups.setdefault(name, []).append((seed, load_groups(path)))
+    names = list(groups)
+    per_group = {name: seed_rows(groups[name]) for name in names}
+    print("| family | metric | " + " | ".join(
+        f"{n} ({len(groups[n])} seeds)" for n in names) + " |")
+    print("|---|---|" + "---|" * len(names))
+    keys = [(fam, metric) for fam, metric, _, _ in per_group[names[0]]]
+    for name in names[1:]:
+        for fam, metric, _, _ in per_group[name]:
+            if (fam, metric) not in keys:
+                keys.insert(len(keys) - 4, (fam, metric))  # before the "all" rows
+    for fam, metric in keys:
+        cells = []
+        for name in names:
+            row = next((r for r in per_group[name] if r[0] == fam and r[1] == metric), None)
+            if row is None:
+                cells.append("-")
+                continue
+            _, _, values, (m, lo, hi, n) = row
+            seeds_text = "/".join("-" if v is None else f"{v:.3f}" for v in values)
+            if n > 1:
+                cells.append(f"{m:.3f} [{max(lo, 0.0):.3f}, {min(hi, 1.0):.3f}] ({seeds_text})")
+            else:
+                cells.append(f"{m:.3f} ({seeds_text})")
+        print(f"| {fam} | {metric} | " + " | ".join(cells) + " |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -197,11 +234,15 @@ def main():
     t.add_argument("results", nargs="+")
     d = sub.add_parser("seeds")
     d.add_argument("results", nargs="+")
+    m = sub.add_parser("compare")
+    m.add_argument("results", nargs="+")
     args = parser.parse_args()
     if args.command == "curves":
         curves(args)
     elif args.command == "seeds":
         seeds(args)
+    elif args.command == "compare":
+        compare(args)
     else:
         table(args)
 

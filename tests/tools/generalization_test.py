@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""tools/generalization.py seeds on synthetic multi-world eval.json files with known answers:
+"""tools/generalization.py seeds and compare on synthetic multi-world eval.json files with known answers:
 per-seed values, the mean over seeds and its Student-t interval, a family missing in one file.
 Run by CTest with Debian's /usr/bin/python3."""
 import json
@@ -54,6 +54,35 @@ class Seeds(unittest.TestCase):
             line = rows[("cellular", "success")]
             self.assertIn("| 0.600 | 0.800 | - |", line)
             self.assertIn("(n = 2)", line)
+
+
+class Compare(unittest.TestCase):
+    def test_groups_side_by_side_with_their_own_seeds(self):
+        with tempfile.TemporaryDirectory() as d:
+            args = []
+            # group A: success 6, 8, 7 of 10; group B: 2, 4 of 10 (two seeds), rooms only in B.
+            for name, successes in (("A", [6, 8, 7]), ("B", [2, 4])):
+                for seed, s in enumerate(successes, start=1):
+                    p = os.path.join(d, f"{name}{seed}.json")
+                    fams = {"cellular": (s, 1)}
+                    if name == "B":
+                        fams["rooms"] = (s + 1, 0)
+                    eval_json(p, fams, (s, 1, 10, 0.05 * s))
+                    args.append(f"{name}:{seed}={p}")
+            out = subprocess.run([sys.executable, SCRIPT, "compare"] + args, check=True,
+                                 capture_output=True, text=True).stdout
+            lines = [line for line in out.splitlines() if line.startswith("| ")]
+            self.assertIn("| family | metric | A (3 seeds) | B (2 seeds) |", lines[0])
+            rows = {tuple(c.strip() for c in line.split("|")[1:3]): line for line in lines[2:]}
+            half_a = 4.303 * 0.1 / math.sqrt(3)
+            line = rows[("all", "success")]
+            self.assertIn(f"0.700 [{0.7 - half_a:.3f}, {0.7 + half_a:.3f}] (0.600/0.800/0.700)",
+                          line)
+            # B: 0.2, 0.4 -> mean 0.3, sd 0.1414, t(1) = 12.706: the interval clipped to [0, 1]
+            self.assertIn("0.300 [0.000, 1.000] (0.200/0.400)", line)
+            # rooms only in B: '-' for A; the "all" rows stay last.
+            self.assertIn("| rooms | success | - | 0.400 [", rows[("rooms", "success")])
+            self.assertEqual(lines[-4].split("|")[1].strip(), "all")
 
 
 if __name__ == "__main__":
