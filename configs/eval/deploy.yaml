@@ -2,8 +2,12 @@
 # (seed 2000 on generator seeds 500000- and 700000-, never the test set): the safety shield of
 # configs/eval/shield.yaml with its recovery (after 10 steps barely moving, 1 s), and with
 # --global-plan shortest the sub-goal kept in the scan's line of sight (0.05 m beyond the radius).
+# margin 0.03 (0.04 until 2026-12-17 12:40): the smallest that keeps the shield's guarantee, the
+# robot centre never nearer a point than the collision reading (radius 0.105 + 0.03 - 0.005 of
+# arc spacing >= 0.13 m); it opens the 0.27-0.29 m passages of cellular worlds that 0.04 closes.
+# On a robot with a noisy lidar keep more (ros/config/generalist.yaml: 0.04).
 #   sacnav eval --policy models/generalist.sacnav --eval-config configs/eval/deploy.yaml ...
 #   SHIELD=configs/eval/deploy.yaml tools/evaluate-generalization.sh OUT POLICY...
-shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0,
+shield: {enabled: true, horizon: 0.3, margin: 0.03, steer_samples: 21, steer_weight: 1.0,
          recovery_after: 10}
 plan_sight_margin: 0.05
