@@ -225,5 +225,19 @@ void BM_SumTreeFindManyAndSetMany(benchmark::State& state) {
 }
 BENCHMARK(BM_SumTreeFindManyAndSetMany);
 
+// A whole-tree rebuild at 1 M leaves (PER load and pool resize), since 2026-12-17 the same
+// per-level update as set_many over every node.
+void BM_SumTreeRebuild(benchmark::State& state) {
+  SumTree tree(kCapacity);
+  Rng rng(12);
+  for (std::int64_t i = 0; i < kCapacity; ++i) tree.set_leaf_only(i, rng.uniform() + 1e-6);
+  for (auto _ : state) {
+    tree.rebuild();
+    benchmark::DoNotOptimize(tree.total());
+  }
+  state.SetItemsProcessed(state.iterations() * kCapacity);  // leaves
+}
+BENCHMARK(BM_SumTreeRebuild);
+
 }  // namespace
 }  // namespace sacnav
