@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "apps/cli_util.hpp"
@@ -92,8 +93,19 @@ void run_bench_learner(const BenchArgs& args) {
   time_gemm_shapes(shapes, 1, args.device);
 
   // Rounds of (updates, the same matrix products alone), interleaved so both see the same load.
-  // Process CPU time is recorded too: on a loaded machine it is the steadier measure.
+  // Process CPU time is recorded too: on a loaded machine it is the steadier measure. The
+  // products alone run with `threads` OpenBLAS threads (the hardware's product rate), also where
+  // the two-thread update keeps the pool at 1. With 2 threads each round also times the updates
+  // with the products on OpenBLAS's 2 threads and the rest on one (the 2-thread mode before the
+  // two-thread update), so the two are compared in one run.
+  const bool compare_blas_threads = args.threads == 2 && args.device == "cpu";
   std::vector<double> update_rates, gemm_rates, ratios, update_times, cpu_update, cpu_ratios;
+  std::vector<double> blas_only_rates;
+  auto let_blas_pool_sleep = [] {
+    // OpenBLAS's pool threads spin for a while after a parallel product; let them go to sleep
+    // before timing the two-thread update, which needs both cores.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  };
   for (int r = 0; r < args.rounds; ++r) {
     const auto t0 = Clock::now();
     const double c0 = process_cpu_seconds();
@@ -105,12 +117,22 @@ void run_bench_learner(const BenchArgs& args) {
     const double per_update = seconds_since(t0) / args.updates;
     const double cpu_per_update = (process_cpu_seconds() - c0) / args.updates;
     double cpu_per_gemm = 0.0;
-    const double per_gemm = time_gemm_shapes(shapes, args.updates, args.device, &cpu_per_gemm);
+    const double per_gemm =
+        time_gemm_shapes(shapes, args.updates, args.device, &cpu_per_gemm, args.threads);
     update_rates.push_back(flops / per_update / 1e9);
     gemm_rates.push_back(flops / per_gemm / 1e9);
     ratios.push_back(per_gemm / per_update);
     cpu_update.push_back(cpu_per_update);
     cpu_ratios.push_back(cpu_per_gemm / cpu_per_update);
+    if (compare_blas_threads) {
+      set_learner_threads_blas_only(2);
+      agent.update(batch, rng);
+      const auto t2 = Clock::now();
+      for (int i = 0; i < args.updates; ++i) agent.update(batch, rng);
+      blas_only_rates.push_back(args.updates / seconds_since(t2));
+      set_learner_threads(args.threads);
+    }
+    if (args.threads > 1 && args.device == "cpu") let_blas_pool_sleep();
   }
 
   // Where one update's time goes: the same updates again with the phases timed.
@@ -180,6 +202,11 @@ void run_bench_learner(const BenchArgs& args) {
   out["ratio"] = median(ratios);
   out["cpu_ms_per_update"] = median(cpu_update) * 1e3;
   out["ratio_cpu_time"] = median(cpu_ratios);
+  if (compare_blas_threads) {
+    // The same updates with OpenBLAS's 2 threads for the products, one for the rest.
+    out["blas_threads_updates_per_second"] = median(blas_only_rates);
+    out["blas_threads_ratio"] = median(blas_only_rates) * flops / 1e9 / median(gemm_rates);
+  }
   out["actor_inference_us"] = {{"p50", percentile(mlp_us, 0.5)},
                                {"p99", percentile(mlp_us, 0.99)},
                                {"calls", args.inference_calls},

@@ -12,6 +12,7 @@ endif()
 add_library(sacnav_rl
   nn/network.cpp
   nn/learner_threads.cpp
+  nn/pair_runner.cpp
   agents/agent.cpp
   agents/sac_agent.cpp
   agents/td3_agent.cpp

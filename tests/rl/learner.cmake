@@ -11,6 +11,11 @@ if(TARGET sacnav_rl)
     LIBS sacnav::rl)
 endif()
 if(TARGET sacnav_rl)
+  sacnav_add_test(pair_runner_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/pair_runner_test.cpp
+    LIBS sacnav::rl)
+endif()
+if(TARGET sacnav_rl)
   sacnav_add_test(trainer_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/trainer_test.cpp
     LIBS sacnav::rl)

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "rl/agents/sac_agent_testing.hpp"
+#include "rl/nn/pair_runner.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/replay/prioritized_replay.hpp"
 
@@ -628,6 +629,98 @@ TEST(SacAgent, CpuUpdateAllocatesNothing) {
   g_count_allocations = false;
   SacAgentTesting::use_blas_path(true);
   EXPECT_GT(g_allocations.load(), 50);
+}
+
+// The two-thread update (set_learner_threads(2): the twin critics, the actor's row halves and
+// the two Adam steps on two threads) gives the bits of the one-thread update: the same products
+// on the same rows, element-wise work unchanged, the second critic's dL_pi/da added after the
+// join as sgemm's beta = 1 adds it. Plain and layer-norm critics, target Q on the batch, a
+// separate actor batch, and the generalist's sizes (113 inputs, 2 x 256, batch 128).
+TEST(SacAgent, TwoThreadUpdateGivesTheBitsOfOneThread) {
+  struct Case {
+    int obs, batch;
+    std::vector<int> hidden;
+    bool layer_norm, target_q;
+  };
+  for (const Case& k : {Case{7, 16, {24, 16}, false, false}, Case{12, 32, {64, 64}, true, true},
+                        Case{113, 128, {256, 256}, false, false}}) {
+    SacConfig c = small_config();
+    c.hidden = k.hidden;
+    c.batch_size = k.batch;
+    c.critic_layer_norm = k.layer_norm;
+    c.target_q_on_batch = k.target_q;
+    c.actor_uses_weights = true;
+    std::vector<double> scalars[2];
+    std::vector<std::vector<float>> terms[2], params[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+      nn::set_pair_threads(threads == 2);
+      Rng rng(60);
+      SacAgent agent(k.obs, 2, c, rng);
+      for (int u = 0; u < 4; ++u) {
+        const Batch b = random_batch(k.batch, k.obs, 2, rng);
+        const Batch actor_batch = random_batch(k.batch, k.obs, 2, rng);
+        const UpdateStats s = u % 2 == 0 ? agent.update(b, rng) : agent.update(b, actor_batch, rng);
+        scalars[threads - 1].insert(scalars[threads - 1].end(),
+                                    {s.critic_loss, s.actor_loss, s.alpha_loss, s.q_mean});
+        const PerSampleTerms& t = agent.per_sample();
+        for (const auto* v : {&t.td_q1, &t.td_q2, &t.target, &t.actor_term, &t.log_prob}) {
+          terms[threads - 1].push_back(*v);
+        }
+      }
+      for (auto net : {SacAgentTesting::Net::kActor, SacAgentTesting::Net::kCritic,
+                       SacAgentTesting::Net::kTarget}) {
+        params[threads - 1].push_back(SacAgentTesting::parameters(agent, net));
+      }
+    }
+    nn::set_pair_threads(false);
+    const std::string where = "obs " + std::to_string(k.obs) + ", hidden " +
+                              std::to_string(k.hidden[0]) + ", batch " + std::to_string(k.batch);
+    EXPECT_EQ(scalars[0], scalars[1]) << where;
+    EXPECT_EQ(terms[0], terms[1]) << where;
+    ASSERT_EQ(params[0].size(), params[1].size());
+    for (std::size_t a = 0; a < params[0].size(); ++a) {
+      EXPECT_EQ(params[0][a], params[1][a]) << where << ", net " << a;
+    }
+  }
+}
+
+// The two-thread update allocates nothing per update either (the worker and its buffer are made
+// by the first update).
+TEST(SacAgent, TwoThreadUpdateAllocatesNothing) {
+  if (!SACNAV_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting needs glibc, no sanitizer";
+  nn::set_pair_threads(true);
+  SacConfig c = small_config();
+  c.hidden = {64, 64};
+  c.batch_size = 32;
+  Rng rng(82);
+  SacAgent agent(12, 2, c, rng);
+  const Batch b = random_batch(32, 12, 2, rng), actor_batch = random_batch(32, 12, 2, rng);
+  agent.update(b, rng);
+  agent.update(b, actor_batch, rng);
+  g_allocations = 0;
+  g_count_allocations = true;
+  for (int u = 0; u < 3; ++u) {
+    agent.update(b, rng);
+    agent.update(b, actor_batch, rng);
+  }
+  g_count_allocations = false;
+  nn::set_pair_threads(false);
+  EXPECT_EQ(g_allocations.load(), 0) << "allocations in 6 two-thread updates";
+}
+
+// set_learner_threads(2) turns the two-thread update on (and says so); 1 turns it off.
+TEST(SacAgent, TwoLearnerThreadsSelectTheTwoThreadUpdate) {
+  set_learner_threads(2);
+  EXPECT_TRUE(nn::pair_threads());
+  EXPECT_NE(learner_threading().find("update on 2 threads"), std::string::npos)
+      << learner_threading();
+  set_learner_threads(1);
+  EXPECT_FALSE(nn::pair_threads());
+  EXPECT_EQ(learner_threading().find("update on 2 threads"), std::string::npos);
+  set_learner_threads(2);
+  set_learner_threads_blas_only(2);  // the benchmark's comparison: products on OpenBLAS's pool
+  EXPECT_FALSE(nn::pair_threads());
+  set_learner_threads(1);
 }
 
 TEST(SacAgent, TargetsMoveByPolyakAverage) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "rl/nn/pair_runner.hpp"
 #include "sacnav/eval/evaluator.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
 #include "sacnav/rl/train/algorithms.hpp"
@@ -176,6 +177,29 @@ TEST(Td3Agent, UpdatesWithoutCriticLayerNormMatchRecordedValues) {
   for (std::size_t i = 0; i < seen.size(); ++i) {
     EXPECT_NEAR(seen[i], recorded[i], 2e-5 * (1.0 + std::abs(recorded[i]))) << "value " << i;
   }
+}
+
+// The two-thread update (twin critics and the two Adam steps on two threads) gives the bits of
+// the one-thread update, over critic-only and actor steps.
+TEST(Td3Agent, TwoThreadUpdateGivesTheBitsOfOneThread) {
+  std::vector<double> seen[2];
+  std::vector<std::vector<float>> weights[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    nn::set_pair_threads(threads == 2);
+    Rng rng(31);
+    TrainConfig c = small("td3");
+    c.sac.hidden = {64, 64};
+    auto agent = make_agent(c, 5, 2, false, rng);
+    for (int u = 0; u < 5; ++u) {
+      const Batch b = random_batch(5, 2, rng);
+      const UpdateStats s = agent->update(b, rng);
+      seen[threads - 1].insert(seen[threads - 1].end(), {s.critic_loss, s.actor_loss, s.q_mean});
+    }
+    weights[threads - 1] = agent->actor_weights().weight;
+  }
+  nn::set_pair_threads(false);
+  EXPECT_EQ(seen[0], seen[1]);
+  EXPECT_EQ(weights[0], weights[1]);
 }
 
 TEST(Td3Agent, DelaysTheActorAndRestoresItsState) {

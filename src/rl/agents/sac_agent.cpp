@@ -13,11 +13,13 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <memory>
 #include <sstream>
 
 #include "rl/agents/sac_agent_testing.hpp"
 #include "rl/binary_io.hpp"
 #include "rl/nn/network.hpp"
+#include "rl/nn/pair_runner.hpp"
 
 namespace sacnav {
 
@@ -64,6 +66,10 @@ struct SacAgent::Impl {
   // The fused CPU update's per-row values: actions, standard deviations, log-probabilities of
   // the 2B actor rows, and the targets y.
   std::vector<float> head_action, head_std, head_log_prob, head_target;
+  // Two-thread update (nn::pair_threads()): the worker, made at the first such update, and the
+  // second critic's dL_pi/da (summed after the join, so the two critics never write one buffer).
+  std::unique_ptr<nn::PairRunner> pair_runner;
+  std::vector<float> action_grad_second;
   double log_alpha;
   double alpha_m{0.0}, alpha_v{0.0};
   std::int64_t alpha_step{0};
@@ -138,7 +144,10 @@ struct SacAgent::Impl {
     head_std.assign(head_action.size(), 0.0f);
     head_log_prob.assign(static_cast<std::size_t>(2 * b), 0.0f);
     head_target.assign(static_cast<std::size_t>(b), 0.0f);
+    action_grad_second.assign(static_cast<std::size_t>(b * ad), 0.0f);
   }
+
+  nn::PairRunner* pair() { return nn::update_pair(pair_runner); }
 
   // Copies the host staging tensor into the device input (no-op on CPU, where they are the same).
   void upload(const at::Tensor& host, at::Tensor& dev) {
@@ -210,8 +219,10 @@ struct SacAgent::Impl {
     stats.q_mean = s[4];
     phase_end(6);
     if (!step) return stats;
-    critic.adam(config.critic_lr, config.adam_eps, &target, config.tau);
-    actor.adam(config.actor_lr, config.adam_eps);
+    nn::run_both(
+        on_cpu ? pair() : nullptr,
+        [&] { critic.adam(config.critic_lr, config.adam_eps, &target, config.tau); },
+        [&] { actor.adam(config.actor_lr, config.adam_eps); });
     if (config.auto_alpha) {
       const double g = -s[2];
       ++alpha_step;
@@ -261,7 +272,8 @@ struct SacAgent::Impl {
     phase_end(0);
 
     // Actor forward over [s'; s~] and the head; a' goes into the target input, a_pi into the
-    // critic input (rows [B, 2B)).
+    // critic input (rows [B, 2B)). On one thread also with the two-thread update: sgemm over half
+    // the rows does not give the bits of the same rows in one call.
     forward(actor.nets[0], actor_act, 2 * B);
     const float* out = actor_act.h.back().data_ptr<float>();
     float* target_in = target_act[0].h[0].data_ptr<float>();
@@ -288,9 +300,12 @@ struct SacAgent::Impl {
     }
     phase_end(1);
 
-    // Targets y from both target critics at (s', a').
-    forward(target.nets[0], target_act[0], T);
-    forward(target.nets[1], target_act[1], T);
+    // Targets y from both target critics at (s', a'); the twin passes on two threads with the
+    // two-thread update (as the critics' below).
+    nn::PairRunner* const p = pair();
+    nn::run_both(
+        p, [&] { forward(target.nets[0], target_act[0], T); },
+        [&] { forward(target.nets[1], target_act[1], T); });
     const float* qt0 = target_act[0].h.back().data_ptr<float>();
     const float* qt1 = target_act[1].h.back().data_ptr<float>();
     const float* reward_in = host_reward.data_ptr<float>();
@@ -302,8 +317,9 @@ struct SacAgent::Impl {
     phase_end(2);
 
     // Critics over [(s, a); (s~, a_pi)]; losses, per-sample terms and the upstream gradients.
-    forward(critic.nets[0], critic_act[0], 2 * B);
-    forward(critic.nets[1], critic_act[1], 2 * B);
+    nn::run_both(
+        p, [&] { forward(critic.nets[0], critic_act[0], 2 * B); },
+        [&] { forward(critic.nets[1], critic_act[1], 2 * B); });
     const float* q0 = critic_act[0].h.back().data_ptr<float>();
     const float* q1 = critic_act[1].h.back().data_ptr<float>();
     float* d0 = critic_act[0].d.back().data_ptr<float>();
@@ -339,12 +355,23 @@ struct SacAgent::Impl {
     // Critic backward (weight gradients from the critic rows), dL_pi/da = sum_k dz_k W_k,a^T.
     const int hidden = critic.sizes[1];
     float* action_grad_out = action_grad.data_ptr<float>();
-    for (int k = 0; k < 2; ++k) {
+    auto critic_backward = [&](int k, float beta, float* grad_out) {
       backward(critic.nets[k], critic_act[k], 0, B, 0, 2 * B);
       nn::gemm_rows_times_transposed(
           critic_act[k].d[1].data_ptr<float>() + static_cast<std::size_t>(B) * hidden,
           critic.nets[k][0].w.data_ptr<float>() + static_cast<std::size_t>(O) * hidden, B, hidden,
-          A, k == 0 ? 0.0f : 1.0f, action_grad_out);
+          A, beta, grad_out);
+    };
+    if (p != nullptr) {
+      // The second critic's product into its own buffer, added after the join: sgemm with
+      // beta = 1 forms c + (sum of products) with the sum in registers, the same float addition.
+      float* second = action_grad_second.data();
+      p->run([&] { critic_backward(0, 0.0f, action_grad_out); },
+             [&] { critic_backward(1, 0.0f, second); });
+      for (int i = 0; i < B * A; ++i) action_grad_out[i] += second[i];
+    } else {
+      critic_backward(0, 0.0f, action_grad_out);
+      critic_backward(1, 1.0f, action_grad_out);
     }
     phase_end(4);
 

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
 #include "rl/binary_io.hpp"
 #include "rl/nn/network.hpp"
+#include "rl/nn/pair_runner.hpp"
 #include "sacnav/core/error.hpp"
 #include "sacnav/rl/agents/agents.hpp"
 
@@ -107,8 +109,12 @@ class Td3Agent final : public Agent {
     const at::Tensor a_next = (target_actor_act_.h.back().tanh() + noise_).clamp(-1.0, 1.0);
     target_act_[0].h[0].narrow(0, 0, B).narrow(1, O, A).copy_(a_next);
     target_act_[1].h[0].copy_(target_act_[0].h[0]);
-    nn::forward(critic_target_.nets[0], target_act_[0], target_rows_);
-    nn::forward(critic_target_.nets[1], target_act_[1], target_rows_);
+    // With the two-thread update (nn::pair_threads()) the twin passes and the two Adam steps run
+    // on two threads; the same operations on the same data, so the same bits.
+    nn::PairRunner* const pair = device_.is_cpu() ? nn::update_pair(pair_runner_) : nullptr;
+    nn::run_both(
+        pair, [&] { nn::forward(critic_target_.nets[0], target_act_[0], target_rows_); },
+        [&] { nn::forward(critic_target_.nets[1], target_act_[1], target_rows_); });
     const at::Tensor qt0 = target_act_[0].h.back().view({target_rows_});
     const at::Tensor qt1 = target_act_[1].h.back().view({target_rows_});
     const at::Tensor y = reward_ + config_.gamma * (1.0 - terminal_) *
@@ -119,8 +125,9 @@ class Td3Agent final : public Agent {
     const at::Tensor a_pi = actor_act_.h.back().tanh();
     critic_act_[0].h[0].narrow(0, B, B).narrow(1, O, A).copy_(a_pi);
     critic_act_[1].h[0].copy_(critic_act_[0].h[0]);
-    nn::forward(critic_.nets[0], critic_act_[0], 2 * B);
-    nn::forward(critic_.nets[1], critic_act_[1], 2 * B);
+    nn::run_both(
+        pair, [&] { nn::forward(critic_.nets[0], critic_act_[0], 2 * B); },
+        [&] { nn::forward(critic_.nets[1], critic_act_[1], 2 * B); });
     const at::Tensor q0 = critic_act_[0].h.back().view({2 * B});
     const at::Tensor q1 = critic_act_[1].h.back().view({2 * B});
     const at::Tensor td0 = q0.narrow(0, 0, B) - y;
@@ -132,7 +139,7 @@ class Td3Agent final : public Agent {
 
     // Upstream gradients: critic rows [0, B); the actor rows [B, 2B) through Q_1 only.
     const double inv_b = 1.0 / static_cast<double>(B);
-    for (int k = 0; k < 2; ++k) {
+    auto critic_backward = [&](int k) {
       at::Tensor d = critic_act_[k].d.back().view({2 * B});
       d.narrow(0, 0, B).copy_(weight_ * (k == 0 ? td0 : td1) * inv_b);
       if (k == 0 && actor_step) {
@@ -141,7 +148,9 @@ class Td3Agent final : public Agent {
         d.narrow(0, B, B).zero_();
       }
       nn::backward(critic_.nets[k], critic_act_[k], 0, B, 0, 2 * B);
-    }
+    };
+    nn::run_both(
+        pair, [&] { critic_backward(0); }, [&] { critic_backward(1); });
     if (actor_step) {
       const at::Tensor w_action = critic_.nets[0][0].w.narrow(0, O, A);
       at::mm_out(action_grad_, critic_act_[0].d[1].narrow(0, B, B), w_action.t());
@@ -169,9 +178,16 @@ class Td3Agent final : public Agent {
     stats.q_mean = s[2];
 
     // Steps: critics every time; actor and both Polyak targets every policy_delay steps.
-    critic_.adam(config_.critic_lr, config_.adam_eps, actor_step ? &critic_target_ : nullptr,
-                 config_.tau);
-    if (actor_step) actor_.adam(config_.actor_lr, config_.adam_eps, &actor_target_, config_.tau);
+    nn::run_both(
+        actor_step ? pair : nullptr,
+        [&] {
+          critic_.adam(config_.critic_lr, config_.adam_eps, actor_step ? &critic_target_ : nullptr,
+                       config_.tau);
+        },
+        [&] {
+          if (actor_step)
+            actor_.adam(config_.actor_lr, config_.adam_eps, &actor_target_, config_.tau);
+        });
     ++updates_;
 
     // Per-sample terms for prioritized replay.
@@ -349,6 +365,7 @@ class Td3Agent final : public Agent {
       host_weight_, host_actor_weight_, host_noise_;
   at::Tensor reward_, terminal_, weight_, actor_weight_, noise_, action_grad_;
   std::int64_t updates_{0};
+  std::unique_ptr<nn::PairRunner> pair_runner_;  ///< the two-thread update's worker (on demand)
   PerSampleTerms terms_;
 };
 

@@ -9,6 +9,7 @@
 #include <ctime>
 
 #include "rl/nn/network.hpp"
+#include "rl/nn/pair_runner.hpp"
 #include "sacnav/core/error.hpp"
 
 extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
@@ -34,6 +35,19 @@ void set_learner_threads(int threads) {
   // between calls, so with N threads each they fight over the cores. Then the matrix products
   // (nearly all the work) get the N threads and ATen's element-wise ops run on one. OpenBLAS
   // built with OpenMP shares LibTorch's pool, so both get N.
+  // With exactly 2 threads the CPU update runs its independent halves (the twin critics, the
+  // actor's two row halves, the critics' and the actor's Adam) on two threads of its own
+  // (nn::PairRunner), each product single-threaded: measured faster than OpenBLAS's own 2-thread
+  // products at every net size (docs/BENCHMARKS.md), and the same bits as 1 thread. More
+  // threads: the products get them (OpenBLAS's pool).
+  const bool pair = threads == 2;
+  set_learner_threads_blas_only(pair ? 1 : threads);
+  nn::set_pair_threads(pair);
+}
+
+void set_learner_threads_blas_only(int threads) {
+  SACNAV_DEMAND(threads >= 1);
+  nn::set_pair_threads(false);
   const int blas_parallel = openblas_get_parallel != nullptr ? openblas_get_parallel() : -1;
   at::set_num_threads(blas_parallel == 1 ? 1 : threads);
   if (openblas_set_num_threads != nullptr) openblas_set_num_threads(threads);
@@ -53,6 +67,7 @@ std::string learner_threading() {
   }
   out += ", aten threads " + std::to_string(at::get_num_threads()) + ", interop threads " +
          std::to_string(at::get_num_interop_threads());
+  if (nn::pair_threads()) out += ", update on 2 threads (twin halves)";
   if (openblas_get_config != nullptr) out += " (" + std::string(openblas_get_config()) + ")";
   return out;
 }
@@ -66,8 +81,11 @@ bool cuda_available() {
 }
 
 double time_gemm_shapes(const std::vector<std::array<int, 5>>& shapes, int repeats,
-                        const std::string& device, double* cpu_seconds) {
+                        const std::string& device, double* cpu_seconds, int blas_threads) {
   c10::InferenceMode guard;
+  const int pool_before = openblas_get_num_threads != nullptr ? openblas_get_num_threads() : 0;
+  const bool set_pool = blas_threads > 0 && openblas_set_num_threads != nullptr;
+  if (set_pool) openblas_set_num_threads(blas_threads);
   const at::Device dev = nn::parse_device(device);
   const auto opts = at::TensorOptions().dtype(at::kFloat).device(dev);
   struct Product {
@@ -98,6 +116,7 @@ double time_gemm_shapes(const std::vector<std::array<int, 5>>& shapes, int repea
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cpu_total += cpu_now() - c0;
   }
+  if (set_pool && pool_before > 0) openblas_set_num_threads(pool_before);
   if (cpu_seconds != nullptr) *cpu_seconds = cpu_total / repeats;
   return total / repeats;
 }
