@@ -19,6 +19,9 @@ constexpr std::size_t kMaxObstacles = 100000;
 constexpr std::size_t kMaxPolygonPoints = 10000;
 constexpr std::size_t kMaxWaypoints = 1000;
 constexpr double kMaxObstacleSpeed = 10.0;  ///< m/s, the fastest any point of an obstacle moves
+constexpr double kMaxRobotSpeed = 10.0;     ///< m/s, |v_min| and |v_max|
+/// The simulator checks contact every half radius of travel; a step may take at most this many.
+constexpr double kMaxSubsteps = 10000.0;
 
 std::string number(double value) {
   std::ostringstream out;
@@ -852,6 +855,16 @@ void validate_scenario(const Scenario& s) {
   if (!(r.omega_min < r.omega_max))
     invalid(s, "robot.omega_max", "must be > omega_min", r.omega_max);
   if (!(r.v_min <= r.v_max)) invalid(s, "robot.v_max", "must be >= v_min", r.v_max);
+  if (!(std::abs(r.v_max) <= kMaxRobotSpeed)) {
+    invalid(s, "robot.v_max",
+            "must be in [-" + number(kMaxRobotSpeed) + ", " + number(kMaxRobotSpeed) + "] m/s",
+            r.v_max);
+  }
+  if (!(std::abs(r.v_min) <= kMaxRobotSpeed)) {
+    invalid(s, "robot.v_min",
+            "must be in [-" + number(kMaxRobotSpeed) + ", " + number(kMaxRobotSpeed) + "] m/s",
+            r.v_min);
+  }
   if (!(r.max_linear_accel >= 0.0)) {
     invalid(s, "robot.max_linear_accel", "must be >= 0", r.max_linear_accel);
   }
@@ -871,6 +884,14 @@ void validate_scenario(const Scenario& s) {
   }
   if (!(l.noise_stddev >= 0.0)) invalid(s, "lidar.noise_stddev", "must be >= 0", l.noise_stddev);
   if (!(s.sim.dt > 0.0 && s.sim.dt <= 10.0)) invalid(s, "sim.dt", "must be in (0, 10] s", s.sim.dt);
+  const double fastest = std::max(std::abs(r.v_min), std::abs(r.v_max));
+  if (!(fastest * s.sim.dt <= kMaxSubsteps * 0.5 * r.radius)) {
+    invalid(s, "robot.radius",
+            "is too small for the speed: a step of sim.dt at " + number(fastest) +
+                " m/s would need more than " + number(kMaxSubsteps) +
+                " contact checks (one per half radius of travel)",
+            r.radius);
+  }
   if (s.max_steps < 1) invalid(s, "max_steps", "must be >= 1", s.max_steps);
 
   if (s.obstacles.size() > kMaxObstacles) {

@@ -62,6 +62,40 @@ TEST(FuzzRegression, MalformedYamlDoesNotMakeEndlessDocuments) {
   });
 }
 
+// fuzz_scenario, UBSan float-cast-overflow (2026-12-24, after 10 min): a scenario with
+// robot.v_max 1e47 passed the validator, and the simulator's step converted the travel in half
+// radii (its count of contact checks) to int. Speeds are now limited to 10 m/s and a step to
+// 10000 contact checks (a tiny radius at speed), each refused naming the key.
+TEST(FuzzRegression, HugeRobotSpeedIsAnInputErrorNotAnOverflow) {
+  const std::string text = read_text_file(kRegressions + "scenario_huge_speed.yaml");
+  try {
+    parse_scenario(text, "speed.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("speed.yaml: key 'robot.v_max'"), std::string::npos)
+        << e.what();
+  }
+  const Scenario paper =
+      load_scenario(std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/obstacle_free.yaml");
+  auto refused_at = [&](const std::string& key, auto change) {
+    Scenario s = paper;
+    change(s);
+    try {
+      validate_scenario(s);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("key '" + key + "'"), std::string::npos) << e.what();
+    }
+  };
+  refused_at("robot.v_min", [](Scenario& s) { s.robot.v_min = -11.0; });
+  refused_at("robot.v_max", [](Scenario& s) { s.robot.v_max = 1e300; });
+  refused_at("robot.radius", [](Scenario& s) { s.robot.radius = 1e-200; });
+  // At the limits it still loads and steps.
+  Scenario fast = paper;
+  fast.robot.v_max = 10.0;
+  EXPECT_NO_THROW(validate_scenario(fast));
+}
+
 // fuzz_scan, abort: a lidar with several beams and angle_min_deg == angle_max_deg gave sectors
 // of zero width, and the ScanConverter's invariant aborted the program (the ROS node would have
 // died) instead of the promised InputError.
