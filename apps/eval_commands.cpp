@@ -403,9 +403,10 @@ void add_eval_commands(CLI::App& app) {
           ->capture_default_str();
   args->plan_option =
       eval->add_option("--global-plan", args->eval.global_plan,
-                       "none, or shortest: drive toward a sub-goal on the world's exact shortest "
-                       "path (a global planner's plan)")
-          ->check(CLI::IsMember({"none", "shortest"}))
+                       "none; shortest: drive toward a sub-goal on the world's exact shortest "
+                       "path (a global planner on a known map); explored: on a plan over what "
+                       "the scans have shown so far, replanned when blocked (no prior map)")
+          ->check(CLI::IsMember({"none", "shortest", "explored"}))
           ->capture_default_str();
   args->lookahead_option =
       eval->add_option("--plan-lookahead", args->eval.plan_lookahead,

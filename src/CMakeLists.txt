@@ -8,6 +8,7 @@ add_library(sacnav_core
   env/observation.cpp
   env/scenario_paths.cpp
   env/plan_follower.cpp
+  env/explored_plan.cpp
   env/distance_field.cpp
 )
 add_library(sacnav::core ALIAS sacnav_core)

@@ -18,7 +18,7 @@ sacnav_add_test(geom_test SOURCES geom/shapes_test.cpp)
 sacnav_add_test(sim_test SOURCES sim/scenario_test.cpp sim/sim_test.cpp sim/determinism_test.cpp
                 sim/allocation_test.cpp sim/moving_test.cpp)
 sacnav_add_test(env_test SOURCES env/nav_env_test.cpp env/observation_test.cpp
-                env/plan_follower_test.cpp)
+                env/plan_follower_test.cpp env/explored_plan_test.cpp)
 sacnav_add_test(distance_field_test SOURCES env/distance_field_test.cpp)
 
 # Layers with their own test lists.

@@ -191,6 +191,7 @@ void NavEnv::sample_start_goal() {
 
 const Observation& NavEnv::reset() {
   plan_.clear();
+  explored_active_ = false;
   // The distance field of this world (robot radius inflated), rebuilt only when the world changes.
   if (uses_field() && field_scenario_ != scenario_.get()) {
     field_ = std::make_unique<GeodesicField>(*scenario_, scenario_->robot.radius,
@@ -228,6 +229,51 @@ void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
   encoder_.push(obs_, Action{});
 }
 
+void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
+                               double min_lookahead, double sight_margin) {
+  SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
+  const Scenario& s = *scenario_;
+  const bool same = explored_ && explored_config_.cell == planner.cell &&
+                    explored_config_.clearance == planner.clearance &&
+                    explored_config_.narrow == planner.narrow &&
+                    explored_config_.free_near == planner.free_near;
+  if (!same || explored_width_ != s.arena_width || explored_height_ != s.arena_height) {
+    explored_ =
+        std::make_unique<ExploredPlanner>(s.arena_width, s.arena_height, s.robot.radius, planner);
+    explored_config_ = planner;
+    explored_width_ = s.arena_width;
+    explored_height_ = s.arena_height;
+  }
+  explored_->reset(goal_);
+  explored_active_ = true;
+  plan_lookahead_ = lookahead;
+  plan_min_lookahead_ = std::min(min_lookahead, lookahead);
+  plan_sight_margin_ = sight_margin;
+  hit_x_.resize(state_.ranges.size());
+  hit_y_.resize(state_.ranges.size());
+  update_explored_plan();
+  update_observation();
+  encoder_.reset();
+  encoder_.push(obs_, Action{});
+}
+
+int NavEnv::scan_hits() {
+  const SceneGeometry& g = scenario_->geometry;
+  return scan_hit_points(state_.pose, state_.ranges.data(), g.beam_cos.data(), g.beam_sin.data(),
+                         static_cast<int>(state_.ranges.size()), scenario_->lidar.range_max,
+                         hit_x_.data(), hit_y_.data());
+}
+
+void NavEnv::update_explored_plan() {
+  const int hits = scan_hits();
+  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits)) return;
+  if (explored_->plan({state_.pose.x, state_.pose.y}, explored_path_)) {
+    plan_.set_plan(explored_path_);
+  } else {
+    plan_.clear();
+  }
+}
+
 void NavEnv::update_observation() {
   std::copy(state_.ranges.begin(), state_.ranges.end(), obs_.ranges.begin());
   const Vec2 to_goal{goal_.x - state_.pose.x, goal_.y - state_.pose.y};
@@ -242,10 +288,7 @@ void NavEnv::update_observation() {
     const Vec2 p{state_.pose.x, state_.pose.y};
     Vec2 target;
     if (plan_sight_margin_ >= 0.0) {
-      const SceneGeometry& g = scenario_->geometry;
-      const int hits = scan_hit_points(state_.pose, state_.ranges.data(), g.beam_cos.data(),
-                                       g.beam_sin.data(), static_cast<int>(state_.ranges.size()),
-                                       scenario_->lidar.range_max, hit_x_.data(), hit_y_.data());
+      const int hits = scan_hits();
       target = plan_.subgoal_in_sight(p, lookahead, hit_x_.data(), hit_y_.data(), hits,
                                       scenario_->robot.radius + plan_sight_margin_);
     } else {
@@ -262,6 +305,7 @@ void NavEnv::update_observation() {
 
 StepResult NavEnv::step(Action action) {
   sacnav::step(*scenario_, state_, action, rng_);
+  if (explored_active_) update_explored_plan();
   update_observation();
   encoder_.push(obs_, Action{state_.omega, state_.v});
   const RewardConfig& r = config_.reward;

@@ -26,8 +26,9 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   if (config.fixed_episodes + config.sampled_episodes == 0) {
     fail("fixed_episodes", "0", "no episodes to run (fixed_episodes + sampled_episodes = 0)");
   }
-  if (config.global_plan != "none" && config.global_plan != "shortest") {
-    fail("global_plan", config.global_plan, "must be none or shortest");
+  if (config.global_plan != "none" && config.global_plan != "shortest" &&
+      config.global_plan != "explored") {
+    fail("global_plan", config.global_plan, "must be none, shortest or explored");
   }
   if (!(config.plan_clearance >= 0.0 && config.plan_clearance <= 1.0)) {
     fail("plan_clearance", std::to_string(config.plan_clearance), "must be in [0, 1] m");
@@ -207,6 +208,14 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       // With --global-plan shortest the policy follows the exact shortest path of the world.
       ShortestPath plan;
       auto follow_plan = [&](NavEnv& e) {
+        if (config.global_plan == "explored") {
+          ExploredPlanConfig explored;
+          explored.clearance = config.plan_clearance;
+          explored.narrow = std::min(explored.narrow, config.plan_clearance);
+          e.set_explored_plan(explored, config.plan_lookahead, config.plan_min_lookahead,
+                              config.plan_sight_margin);
+          return;
+        }
         // The plan keeps plan_clearance beyond the robot radius where the world allows.
         plan = planner->plan({e.start().x, e.start().y}, e.goal());
         if (plan.found) {
@@ -214,7 +223,7 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
                             config.plan_sight_margin);
         }
       };
-      const bool planned = config.global_plan == "shortest";
+      const bool planned = config.global_plan != "none";
       record.trajectory = run_episode(
           env, acting, record.seed,
           planned ? std::function<void(NavEnv&)>(follow_plan) : std::function<void(NavEnv&)>());

@@ -8,6 +8,7 @@
 
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/rng.hpp"
+#include "sacnav/env/explored_plan.hpp"
 #include "sacnav/env/observation.hpp"
 #include "sacnav/env/plan_follower.hpp"
 #include "sacnav/sim/sim.hpp"
@@ -144,7 +145,19 @@ class NavEnv {
   /// radius from every hit point of the current scan; < 0: off.
   void set_global_plan(const std::vector<Vec2>& points, double lookahead,
                        double min_lookahead = 0.0, double sight_margin = -1.0);
+  /// Follow a plan on what the robot has seen this episode (call right after reset()): an
+  /// ExploredPlanner over the arena marks every scan's hit points and plans to the real goal with
+  /// unseen space taken as free; whenever a newly seen obstacle blocks the plan it plans again from
+  /// the robot's pose (no path: the observation shows the real goal until one is found). The
+  /// sub-goal then follows the plan as with set_global_plan (same `lookahead`, `min_lookahead`,
+  /// `sight_margin`). reset() turns it off.
+  void set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
+                         double min_lookahead = 0.0, double sight_margin = -1.0);
   const PlanFollower& plan() const { return plan_; }
+  /// The explored-map planner of this episode, or null (set_explored_plan).
+  const ExploredPlanner* explored_planner() const {
+    return explored_active_ ? explored_.get() : nullptr;
+  }
   /// Metres from the robot centre to the real goal (the observation's may be a sub-goal's).
   double goal_distance() const { return goal_distance_; }
 
@@ -169,6 +182,10 @@ class NavEnv {
 
  private:
   void update_observation();
+  /// The current scan's hit points into hit_x_/hit_y_ (world frame); returns their count.
+  int scan_hits();
+  /// With an explored plan: marks the scan and plans again where it is blocked.
+  void update_explored_plan();
   void sample_start_goal();
   void adopt_scenario(std::shared_ptr<const Scenario> scenario);
   bool uses_field() const;
@@ -181,6 +198,11 @@ class NavEnv {
   double plan_min_lookahead_{0.0};     ///< metres; 0: fixed lookahead
   double plan_sight_margin_{-1.0};     ///< metres; < 0: the sub-goal need not be in line of sight
   std::vector<double> hit_x_, hit_y_;  ///< the scan's hit points, world frame (line of sight)
+  std::unique_ptr<ExploredPlanner> explored_;  ///< made by the first set_explored_plan
+  ExploredPlanConfig explored_config_;
+  double explored_width_{0.0}, explored_height_{0.0};  ///< metres, the arena it was made for
+  bool explored_active_{false};
+  std::vector<Vec2> explored_path_;
   double goal_distance_{0.0};
   EnvConfig config_;
   Rng rng_;

@@ -21,12 +21,15 @@ struct EvalConfig {
   int sampled_episodes{20};  ///< episodes from sampled start/goal pairs (EnvConfig sampling)
   std::int64_t seed{1};      ///< seeds the episodes (sensor noise, sampled pairs) and bootstrap
   double confidence{0.95};   ///< two-sided confidence level of the intervals
-  int bootstrap_resamples{2000};    ///< count of bootstrap resamples per interval
-  int clearance_substeps{4};        ///< clearance samples per step
-  bool record_trajectories{true};   ///< keep poses/actions/times in the result (and eval.json)
-  std::string global_plan{"none"};  ///< none, or shortest: follow the exact shortest path
-  double plan_lookahead{1.0};       ///< metres along the plan to the sub-goal (global_plan)
-  double plan_clearance{0.1};       ///< metres the plan keeps beyond the robot radius (if it can)
+  int bootstrap_resamples{2000};   ///< count of bootstrap resamples per interval
+  int clearance_substeps{4};       ///< clearance samples per step
+  bool record_trajectories{true};  ///< keep poses/actions/times in the result (and eval.json)
+  /// none; shortest: follow the world's exact shortest path (a global planner on a known map);
+  /// explored: follow a plan on what the robot's scans have shown so far, unseen space taken as
+  /// free, planned again whenever a new obstacle blocks it (a robot without a prior map).
+  std::string global_plan{"none"};
+  double plan_lookahead{1.0};  ///< metres along the plan to the sub-goal (global_plan)
+  double plan_clearance{0.1};  ///< metres the plan keeps beyond the robot radius (if it can)
   /// Metres; > 0: the lookahead scales with speed between this and plan_lookahead (NavEnv).
   double plan_min_lookahead{0.0};
   /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
@@ -42,7 +45,7 @@ struct EvalConfig {
     v.field("bootstrap_resamples", bootstrap_resamples, "count");
     v.field("clearance_substeps", clearance_substeps, "count per step");
     v.field("record_trajectories", record_trajectories);
-    v.choice("global_plan", global_plan, {"none", "shortest"});
+    v.choice("global_plan", global_plan, {"none", "shortest", "explored"});
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_clearance", plan_clearance, "m");
     v.field("plan_min_lookahead", plan_min_lookahead, "m (0 = fixed lookahead)");

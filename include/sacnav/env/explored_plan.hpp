@@ -1,0 +1,79 @@
+#pragma once
+// A global plan on what the robot has seen, as a robot without a prior map gets one (a SLAM map
+// and a global planner, e.g. Nav2's planner server on a rolling map): every scan's hit points are
+// marked on an occupancy grid over the arena, and the plan is the shortest 8-connected grid path
+// from the robot to the goal that keeps `clearance` beyond the robot radius from every marked
+// cell, treating cells never seen as free (optimistic planning in unknown terrain, as D* Lite
+// navigation does). When a newly seen obstacle blocks the current plan, the planner says so and
+// the caller plans again from where the robot is. `sacnav eval --global-plan explored`
+// (docs/METRICS.md). It knows only the arena's outer bounds, which the simulator's walls are.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "sacnav/geom/vec2.hpp"
+
+namespace sacnav {
+
+struct ExploredPlanConfig {
+  double cell{0.05};       ///< metres between grid nodes
+  double clearance{0.1};   ///< metres beyond the robot radius the plan keeps where it can
+  double narrow{0.02};     ///< metres kept where `clearance` finds no path (narrow passages)
+  double free_near{0.25};  ///< metres around the robot and the goal passable whatever is marked
+};
+
+class ExploredPlanner {
+ public:
+  /// A grid over the arena [-width/2, width/2] x [-height/2, height/2] (metres) for a robot of
+  /// `robot_radius` metres. Throws InputError for a non-positive size or cell.
+  ExploredPlanner(double arena_width, double arena_height, double robot_radius,
+                  ExploredPlanConfig config = {});
+
+  /// Forgets the map and the plan: a new episode toward `goal`.
+  void reset(Vec2 goal);
+
+  /// Marks the hit points (world frame, metres) on the map. Returns true if a newly marked cell
+  /// blocks the current plan's path (replan), or if there is no plan yet.
+  bool observe(const double* x, const double* y, int n);
+
+  /// The shortest path on the map from `from` to the goal (metres, `from` first, the goal last),
+  /// with `clearance` where a path has it, else `narrow`. False (and `path` empty) if neither
+  /// finds one. Becomes the current plan that observe() checks.
+  bool plan(Vec2 from, std::vector<Vec2>& path);
+
+  /// Cells marked so far and plans made since reset() (tests, metrics).
+  int marked_cells() const { return marked_; }
+  int plans() const { return plans_; }
+
+ private:
+  int node_of(Vec2 p) const;
+  Vec2 position(int node) const;
+  /// A* over the nodes whose blocked count at `tier` is 0 (or within free_near of the ends).
+  bool search(int start, int goal, int tier, std::vector<int>& nodes);
+  void mark(int cell);
+
+  double half_w_, half_h_, cell_;
+  ExploredPlanConfig config_;
+  int columns_{0}, rows_{0};
+  double inflation_[2]{0.0, 0.0};          ///< metres: radius + clearance, radius + narrow
+  std::vector<std::vector<int>> stencil_;  ///< per tier: node offsets (dx, dy) within inflation
+  std::vector<std::uint8_t> occupied_;
+  std::vector<std::uint16_t> blocked_[2];  ///< per tier: marked cells within its inflation
+  std::vector<std::uint32_t> path_stamp_;  ///< == epoch_: the node is on the current path
+  std::uint32_t epoch_{1};
+  int path_tier_{-1};  ///< tier of the current plan; -1: none
+  Vec2 goal_;
+  int marked_{0};
+  int plans_{0};
+  int since_failure_{0};  ///< observations since the last failed plan
+  bool replan_{true};     ///< a mark blocked the current path since the last plan
+  // A* buffers (reused).
+  std::vector<double> cost_;
+  std::vector<int> parent_;
+  std::vector<std::uint32_t> visit_;
+  std::uint32_t search_id_{0};
+  std::vector<std::pair<double, int>> heap_;
+  std::vector<int> nodes_;
+};
+
+}  // namespace sacnav

@@ -1,0 +1,157 @@
+// The explored-map planner: optimistic A* on a grid of what the scans have shown, replanning when
+// a newly seen obstacle blocks the plan; and NavEnv following it.
+#include "sacnav/env/explored_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sacnav/core/error.hpp"
+#include "sacnav/env/nav_env.hpp"
+#include "sacnav/sim/scenario.hpp"
+
+namespace sacnav {
+namespace {
+
+double path_length(const std::vector<Vec2>& path) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) length += norm(path[k] - path[k - 1]);
+  return length;
+}
+
+double nearest(const std::vector<Vec2>& path, const std::vector<double>& x,
+               const std::vector<double>& y) {
+  double best = 1e9;
+  for (const Vec2& p : path) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      best = std::min(best, std::hypot(p.x - x[i], p.y - y[i]));
+  }
+  return best;
+}
+
+// A wall of points across the straight line from (-2, 0) to (2, 0), x = 0, y in [-1, 1].
+void wall(std::vector<double>& x, std::vector<double>& y, double half = 1.0) {
+  for (double t = -half; t <= half + 1e-9; t += 0.02) {
+    x.push_back(0.0);
+    y.push_back(t);
+  }
+}
+
+TEST(ExploredPlanner, UnseenSpaceIsFreeSoTheFirstPlanIsStraight) {
+  ExploredPlanner planner(6.0, 4.0, 0.105);
+  planner.reset({2.0, 0.0});
+  EXPECT_TRUE(planner.observe(nullptr, nullptr, 0));  // no plan yet
+  std::vector<Vec2> path;
+  ASSERT_TRUE(planner.plan({-2.0, 0.0}, path));
+  EXPECT_EQ(path.front().x, -2.0);
+  EXPECT_EQ(path.back().x, 2.0);
+  EXPECT_NEAR(path_length(path), 4.0, 0.05);
+  EXPECT_FALSE(planner.observe(nullptr, nullptr, 0));  // nothing new: keep the plan
+}
+
+TEST(ExploredPlanner, ASeenWallBlocksThePlanAndTheNewPlanKeepsTheClearance) {
+  ExploredPlanner planner(6.0, 4.0, 0.105);
+  planner.reset({2.0, 0.0});
+  std::vector<Vec2> path;
+  ASSERT_TRUE(planner.plan({-2.0, 0.0}, path));
+  // Points far from the path do not ask for a new plan.
+  std::vector<double> fx{-2.5, 2.5}, fy{1.8, -1.8};
+  EXPECT_FALSE(planner.observe(fx.data(), fy.data(), 2));
+  std::vector<double> x, y;
+  wall(x, y);
+  EXPECT_TRUE(planner.observe(x.data(), y.data(), static_cast<int>(x.size())));
+  ASSERT_TRUE(planner.plan({-2.0, 0.0}, path));
+  // Around an end of the wall: longer than straight, at least radius + clearance from every
+  // point (up to the grid's half-diagonal).
+  EXPECT_GT(path_length(path), 4.5);
+  EXPECT_GE(nearest(path, x, y), 0.105 + 0.1 - 0.5 * 0.05 * std::sqrt(2.0));
+  EXPECT_EQ(planner.plans(), 2);
+  EXPECT_EQ(planner.marked_cells(), 1 + 1 + 41);
+}
+
+TEST(ExploredPlanner, NarrowPassageFallsBackToTheSmallerClearance) {
+  // A wall across the whole arena with a 0.30 m gap: radius + 0.1 (0.41 m) does not fit, radius +
+  // 0.02 (0.25 m) does.
+  ExploredPlanner planner(6.0, 4.0, 0.105);
+  planner.reset({2.0, 0.0});
+  std::vector<double> x, y;
+  for (double t = -2.0; t <= 2.0 + 1e-9; t += 0.02) {
+    if (std::abs(t - 0.5) < 0.15) continue;
+    x.push_back(0.0);
+    y.push_back(t);
+  }
+  planner.observe(x.data(), y.data(), static_cast<int>(x.size()));
+  std::vector<Vec2> path;
+  ASSERT_TRUE(planner.plan({-2.0, 0.0}, path));
+  bool through_gap = false;
+  for (const Vec2& p : path)
+    through_gap = through_gap || (std::abs(p.x) < 0.03 && std::abs(p.y - 0.5) < 0.1);
+  EXPECT_TRUE(through_gap);
+  EXPECT_GE(nearest(path, x, y), 0.105 + 0.02 - 0.5 * 0.05 * std::sqrt(2.0));
+}
+
+TEST(ExploredPlanner, EnclosedGoalHasNoPlanAndRetriesOnlyAfterAPause) {
+  ExploredPlanner planner(6.0, 4.0, 0.105);
+  planner.reset({2.0, 0.0});
+  std::vector<double> x, y;
+  for (int k = 0; k < 400; ++k) {
+    const double a = 2.0 * 3.14159265358979 * k / 400;
+    x.push_back(2.0 + 0.6 * std::cos(a));
+    y.push_back(0.6 * std::sin(a));
+  }
+  planner.observe(x.data(), y.data(), static_cast<int>(x.size()));
+  std::vector<Vec2> path;
+  EXPECT_FALSE(planner.plan({-2.0, 0.0}, path));
+  EXPECT_TRUE(path.empty());
+  int asked = 0;
+  for (int k = 0; k < 20; ++k) asked += planner.observe(nullptr, nullptr, 0) ? 1 : 0;
+  EXPECT_EQ(asked, 11);  // the 10th and every later observation ask for a new try
+  // reset() forgets the map.
+  planner.reset({2.0, 0.0});
+  EXPECT_TRUE(planner.plan({-2.0, 0.0}, path));
+  EXPECT_EQ(planner.marked_cells(), 0);
+}
+
+TEST(ExploredPlanner, RefusesBadSizes) {
+  EXPECT_THROW(ExploredPlanner(0.0, 4.0, 0.1), InputError);
+  EXPECT_THROW(ExploredPlanner(4.0, 4.0, 0.1, ExploredPlanConfig{0.0}), InputError);
+  ExploredPlanConfig narrow_over_clearance;
+  narrow_over_clearance.narrow = 0.2;
+  EXPECT_THROW(ExploredPlanner(4.0, 4.0, 0.1, narrow_over_clearance), InputError);
+  EXPECT_THROW(ExploredPlanner(1e6, 1e6, 0.1), InputError);  // over the node limit
+}
+
+// NavEnv with an explored plan: from u_shape's fixed start the first plan is straight into the U;
+// once the U's inside is seen the sub-goal moves around it, and the plan never crosses a seen
+// obstacle point closer than radius + narrow.
+TEST(ExploredPlanner, NavEnvReplansAroundTheUWhenItSeesIt) {
+  auto scenario = std::make_shared<const Scenario>(
+      load_scenario(std::string(SACNAV_SOURCE_DIR) + "/scenarios/paper/u_shape.yaml"));
+  EnvConfig config;
+  NavEnv env(scenario, config);
+  env.reset(7);
+  env.set_explored_plan(ExploredPlanConfig{}, 1.0);
+  ASSERT_NE(env.explored_planner(), nullptr);
+  const int first = env.explored_planner()->plans();
+  EXPECT_GE(first, 1);
+  // Drive straight at the goal (what a greedy local planner does) until something is seen.
+  for (int k = 0; k < 80 && !env.state().collided; ++k) {
+    const Observation& o = env.observation();
+    env.step({std::clamp(2.0 * o.goal_angle, -1.0, 1.0), 0.2});
+    if (env.explored_planner() == nullptr) break;
+  }
+  ASSERT_NE(env.explored_planner(), nullptr);
+  EXPECT_GT(env.explored_planner()->marked_cells(), 0);
+  EXPECT_GT(env.explored_planner()->plans(), first);
+  EXPECT_TRUE(env.plan().active());
+  // reset() turns it off.
+  env.reset(8);
+  EXPECT_EQ(env.explored_planner(), nullptr);
+  EXPECT_FALSE(env.plan().active());
+}
+
+}  // namespace
+}  // namespace sacnav
