@@ -2,7 +2,7 @@
 # The generalist evaluation of docs/GENERALIZATION.md: DWA, APF and each given policy on the
 # fixed test set (scenarios/test: 200 generated worlds, their own start/goal pair + 2 sampled
 # pairs each) and on the seven paper scenes (their pair + 50 sampled pairs each), seed 1000;
-# policies also with --global-plan shortest. Results: OUT/<name>-<set>[-plan]/eval.json; tables
+# policies also with --global-plan shortest (PLANS below). Results: OUT/<name>-<set>[-plan]/eval.json; tables
 # with tools/generalization.py table.
 #   tools/evaluate-generalization.sh runs/eval models/generalist.sacnav models/generalist-paper-obs.sacnav
 # PLANNERS="" skips the classical baselines (default "dwa apf"); SACNAV names the binary;
@@ -26,14 +26,25 @@ run() {  # name set tag args...
   nice -n 8 "$S" eval "$@" ${SHIELD:+--eval-config "$SHIELD"} --scenario "$folder" --episodes 1 --sampled $sampled --seed 1000 \
     --env-config $env_config --no-trajectories --out "$dir" > "$dir.log"
 }
+# PLANS: the global-plan modes for policies (default "none shortest"; explored: a plan on what the
+# scans have shown, results <name>-<set>-explored); PLANNER_PLANS the same for DWA/APF (default
+# "none").
+tag_of() {
+  case $1 in none) echo "" ;; shortest) echo "-plan" ;; *) echo "-$1" ;; esac
+}
 mkdir -p "$out"
 for planner in ${PLANNERS-dwa apf}; do
-  for set in test paper; do run $planner $set "" --planner $planner; done
+  for set in test paper; do
+    for mode in ${PLANNER_PLANS:-none}; do
+      run $planner $set "$(tag_of $mode)" --planner $planner --global-plan $mode
+    done
+  done
 done
 for policy in "$@"; do
   name=$(basename "$policy" .sacnav)
   for set in test paper; do
-    run "$name" $set "" --policy "$policy"
-    run "$name" $set -plan --policy "$policy" --global-plan shortest
+    for mode in ${PLANS:-none shortest}; do
+      run "$name" $set "$(tag_of $mode)" --policy "$policy" --global-plan $mode
+    done
   done
 done
