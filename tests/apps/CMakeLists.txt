@@ -7,10 +7,13 @@ sacnav_add_test(eval_worlds_cli_test SOURCES eval_worlds_cli_test.cpp LIBS nlohm
 add_dependencies(eval_worlds_cli_test sacnav)
 target_compile_definitions(eval_worlds_cli_test PRIVATE SACNAV_EXE="$<TARGET_FILE:sacnav>")
 
-# A consumer project builds against the installed package (find_package(sacnav)).
+# A consumer project builds against the installed package (find_package(sacnav)), with this
+# build's compiler and linker flags (a consumer of the asan build links the sanitizers too).
 add_test(NAME package.consumer_builds
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+          "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(package.consumer_builds PROPERTIES TIMEOUT 300)
 
 # The experiment runner and the report (needs the learner).
