@@ -324,7 +324,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "run folder (config.yaml, meta.json, episodes.csv, ...)");
   cmd->add_option("--hidden", args->hidden,
                   "hidden layer sizes, e.g. 256,256 (default 512,512,512)");
-  cmd->add_option("--threads", c.threads, "LibTorch and OpenBLAS threads")->capture_default_str();
+  cmd->add_option("--threads", c.threads,
+                  "learner threads (2: the two-thread update, docs/BENCHMARKS.md)")
+      ->capture_default_str();
   cmd->add_option("--device", c.device, "cpu | cuda")->capture_default_str();
   cmd->add_option("--checkpoint-every", c.checkpoint_every, "episodes between checkpoints")
       ->capture_default_str();
@@ -373,7 +375,9 @@ void add_learner_commands(CLI::App& app) {
       "learner", "Time SAC updates and actor inference; print one JSON object");
   learner->add_option("--hidden", args->hidden, "hidden layer sizes, e.g. 256,256")
       ->capture_default_str();
-  learner->add_option("--threads", args->threads, "LibTorch and OpenBLAS threads")
+  learner
+      ->add_option("--threads", args->threads,
+                   "learner threads (2: the two-thread update, docs/BENCHMARKS.md)")
       ->capture_default_str();
   learner->add_option("--batch", args->batch, "batch size")->capture_default_str();
   learner->add_option("--updates", args->updates, "updates per timing round")
