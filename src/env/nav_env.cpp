@@ -217,13 +217,20 @@ const Observation& NavEnv::reset() {
 
 void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
                              double min_lookahead, double sight_margin) {
-  SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
+  explored_active_ = false;
   plan_.set_plan(points);
+  follow_plan(lookahead, min_lookahead, sight_margin);
+}
+
+void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_margin) {
+  SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
   plan_lookahead_ = lookahead;
   plan_min_lookahead_ = std::min(min_lookahead, lookahead);
   plan_sight_margin_ = sight_margin;
   hit_x_.resize(state_.ranges.size());
   hit_y_.resize(state_.ranges.size());
+  if (explored_active_) update_explored_plan();
+  // The episode's first observation now shows the sub-goal.
   update_observation();
   encoder_.reset();
   encoder_.push(obs_, Action{});
@@ -231,30 +238,23 @@ void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
 
 void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
                                double min_lookahead, double sight_margin) {
-  SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
   const Scenario& s = *scenario_;
   const bool same = explored_ && explored_config_.cell == planner.cell &&
                     explored_config_.clearance == planner.clearance &&
                     explored_config_.narrow == planner.narrow &&
-                    explored_config_.free_near == planner.free_near;
+                    explored_config_.free_near == planner.free_near &&
+                    explored_radius_ == s.robot.radius;
   if (!same || explored_width_ != s.arena_width || explored_height_ != s.arena_height) {
     explored_ =
         std::make_unique<ExploredPlanner>(s.arena_width, s.arena_height, s.robot.radius, planner);
     explored_config_ = planner;
     explored_width_ = s.arena_width;
     explored_height_ = s.arena_height;
+    explored_radius_ = s.robot.radius;
   }
   explored_->reset(goal_);
   explored_active_ = true;
-  plan_lookahead_ = lookahead;
-  plan_min_lookahead_ = std::min(min_lookahead, lookahead);
-  plan_sight_margin_ = sight_margin;
-  hit_x_.resize(state_.ranges.size());
-  hit_y_.resize(state_.ranges.size());
-  update_explored_plan();
-  update_observation();
-  encoder_.reset();
-  encoder_.push(obs_, Action{});
+  follow_plan(lookahead, min_lookahead, sight_margin);
 }
 
 int NavEnv::scan_hits() {

@@ -591,31 +591,38 @@ TEST(SacAgent, FusedCpuUpdateMatchesTheAtenUpdate) {
   }
 }
 
+// Heap allocations in 6 updates (plain and with a separate actor batch) of a 2 x 64 agent, after
+// two warm-up updates.
+long allocations_in_six_updates(bool target_q_on_batch, bool critic_layer_norm) {
+  SacConfig c = small_config();
+  c.hidden = {64, 64};
+  c.batch_size = 32;
+  c.target_q_on_batch = target_q_on_batch;
+  c.critic_layer_norm = critic_layer_norm;
+  Rng rng(80);
+  SacAgent agent(12, 2, c, rng);
+  const Batch b = random_batch(32, 12, 2, rng), actor_batch = random_batch(32, 12, 2, rng);
+  agent.update(b, rng);
+  agent.update(b, actor_batch, rng);
+  g_allocations = 0;
+  g_count_allocations = true;
+  for (int u = 0; u < 3; ++u) {
+    agent.update(b, rng);
+    agent.update(b, actor_batch, rng);
+  }
+  g_count_allocations = false;
+  return g_allocations.load();
+}
+
 // The CPU update allocates nothing once the agent exists (small nets, where an allocation per
 // operator was a visible share of the update): every buffer is made in the constructor. Plain
 // critics, target Q on the batch, and critic layer norm.
 TEST(SacAgent, CpuUpdateAllocatesNothing) {
   if (!SACNAV_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting needs glibc, no sanitizer";
   for (auto [target_q, layer_norm] : {std::pair{false, false}, {true, false}, {false, true}}) {
-    SacConfig c = small_config();
-    c.hidden = {64, 64};
-    c.batch_size = 32;
-    c.target_q_on_batch = target_q;
-    c.critic_layer_norm = layer_norm;
-    Rng rng(80);
-    SacAgent agent(12, 2, c, rng);
-    const Batch b = random_batch(32, 12, 2, rng), actor_batch = random_batch(32, 12, 2, rng);
-    agent.update(b, rng);
-    agent.update(b, actor_batch, rng);
-    g_allocations = 0;
-    g_count_allocations = true;
-    for (int u = 0; u < 3; ++u) {
-      agent.update(b, rng);
-      agent.update(b, actor_batch, rng);
-    }
-    g_count_allocations = false;
-    EXPECT_EQ(g_allocations.load(), 0) << "allocations in 6 updates, target_q_on_batch " << target_q
-                                       << ", critic_layer_norm " << layer_norm;
+    EXPECT_EQ(allocations_in_six_updates(target_q, layer_norm), 0)
+        << "allocations in 6 updates, target_q_on_batch " << target_q << ", critic_layer_norm "
+        << layer_norm;
   }
   // The counter counts: the ATen update allocates its temporaries.
   SacAgentTesting::use_blas_path(false);
@@ -689,23 +696,9 @@ TEST(SacAgent, TwoThreadUpdateGivesTheBitsOfOneThread) {
 TEST(SacAgent, TwoThreadUpdateAllocatesNothing) {
   if (!SACNAV_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation counting needs glibc, no sanitizer";
   nn::set_pair_threads(true);
-  SacConfig c = small_config();
-  c.hidden = {64, 64};
-  c.batch_size = 32;
-  Rng rng(82);
-  SacAgent agent(12, 2, c, rng);
-  const Batch b = random_batch(32, 12, 2, rng), actor_batch = random_batch(32, 12, 2, rng);
-  agent.update(b, rng);
-  agent.update(b, actor_batch, rng);
-  g_allocations = 0;
-  g_count_allocations = true;
-  for (int u = 0; u < 3; ++u) {
-    agent.update(b, rng);
-    agent.update(b, actor_batch, rng);
-  }
-  g_count_allocations = false;
+  const long allocations = allocations_in_six_updates(false, false);
   nn::set_pair_threads(false);
-  EXPECT_EQ(g_allocations.load(), 0) << "allocations in 6 two-thread updates";
+  EXPECT_EQ(allocations, 0) << "allocations in 6 two-thread updates";
 }
 
 // set_learner_threads(2) turns the two-thread update on (and says so); 1 turns it off.

@@ -182,6 +182,8 @@ class NavEnv {
 
  private:
   void update_observation();
+  /// The sub-goal settings of set_global_plan / set_explored_plan, then the first observation.
+  void follow_plan(double lookahead, double min_lookahead, double sight_margin);
   /// The current scan's hit points into hit_x_/hit_y_ (world frame); returns their count.
   int scan_hits();
   /// With an explored plan: marks the scan and plans again where it is blocked.
@@ -201,6 +203,7 @@ class NavEnv {
   std::unique_ptr<ExploredPlanner> explored_;  ///< made by the first set_explored_plan
   ExploredPlanConfig explored_config_;
   double explored_width_{0.0}, explored_height_{0.0};  ///< metres, the arena it was made for
+  double explored_radius_{0.0};                        ///< metres, the robot it was made for
   bool explored_active_{false};
   std::vector<Vec2> explored_path_;
   double goal_distance_{0.0};
