@@ -227,6 +227,27 @@ TEST(Evaluate, GlobalPlanShortestLeadsAPursuitOutOfAWall) {
   EXPECT_THROW(validate_eval_config(config, "eval.yaml"), InputError);
 }
 
+// The explored plan knows nothing of the wall at first (its first plan is the straight line);
+// once the scan has shown the wall the plan goes around it, and the pursuit reaches the goal.
+TEST(Evaluate, GlobalPlanExploredLeadsAPursuitAroundAWallItDiscovers) {
+  const auto wall = scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 2.4}}]");
+  PursuitPolicy policy;
+  EvalConfig config;
+  config.sampled_episodes = 0;
+  config.global_plan = "explored";
+  config.plan_lookahead = 0.25;
+  EnvConfig env;
+  env.max_steps = 600;
+  validate_eval_config(config, "eval.yaml");
+  const EvalResult planned = evaluate(wall, policy, env, config);
+  EXPECT_EQ(planned.fixed.success.successes, 1)
+      << outcome_name(planned.episodes[0].trajectory.outcome) << " after "
+      << planned.episodes[0].trajectory.steps() << " steps";
+  EXPECT_GT(planned.episodes[0].metrics.spl, 0.6);
+  const auto j = nlohmann::json::parse(eval_result_to_json(planned));
+  EXPECT_EQ(j["config"]["global_plan"].get<std::string>(), "explored");
+}
+
 TEST(Evaluate, ShieldTurnsAWallCollisionIntoATimeoutAndCountsItsSteps) {
   const auto wall = scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 2.4}}]");
   StraightPolicy policy(0.34);
