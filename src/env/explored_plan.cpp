@@ -19,7 +19,13 @@ constexpr int kRetryAfter = 10;
 
 ExploredPlanner::ExploredPlanner(double arena_width, double arena_height, double robot_radius,
                                  ExploredPlanConfig config)
-    : half_w_(0.5 * arena_width), half_h_(0.5 * arena_height), cell_(config.cell), config_(config) {
+    : width_(arena_width),
+      height_(arena_height),
+      radius_(robot_radius),
+      half_w_(0.5 * arena_width),
+      half_h_(0.5 * arena_height),
+      cell_(config.cell),
+      config_(config) {
   if (!(arena_width > 0.0 && arena_height > 0.0 && std::isfinite(arena_width) &&
         std::isfinite(arena_height))) {
     throw InputError("explored plan: the arena must have a positive finite size, got " +
@@ -64,6 +70,13 @@ ExploredPlanner::ExploredPlanner(double arena_width, double arena_height, double
   parent_.assign(n, -1);
   visit_.assign(n, 0);
   reset(Vec2{0.0, 0.0});
+}
+
+bool ExploredPlanner::made_for(double arena_width, double arena_height, double robot_radius,
+                               const ExploredPlanConfig& c) const {
+  return width_ == arena_width && height_ == arena_height && radius_ == robot_radius &&
+         config_.cell == c.cell && config_.clearance == c.clearance && config_.narrow == c.narrow &&
+         config_.free_near == c.free_near;
 }
 
 void ExploredPlanner::reset(Vec2 goal) {

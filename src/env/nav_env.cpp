@@ -229,9 +229,8 @@ void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_ma
   plan_sight_margin_ = sight_margin;
   hit_x_.resize(state_.ranges.size());
   hit_y_.resize(state_.ranges.size());
-  if (explored_active_) update_explored_plan();
   // The episode's first observation now shows the sub-goal.
-  update_observation();
+  update_observation(explored_active_ ? update_explored_plan() : -1);
   encoder_.reset();
   encoder_.push(obs_, Action{});
 }
@@ -239,18 +238,9 @@ void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_ma
 void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
                                double min_lookahead, double sight_margin) {
   const Scenario& s = *scenario_;
-  const bool same = explored_ && explored_config_.cell == planner.cell &&
-                    explored_config_.clearance == planner.clearance &&
-                    explored_config_.narrow == planner.narrow &&
-                    explored_config_.free_near == planner.free_near &&
-                    explored_radius_ == s.robot.radius;
-  if (!same || explored_width_ != s.arena_width || explored_height_ != s.arena_height) {
+  if (!explored_ || !explored_->made_for(s.arena_width, s.arena_height, s.robot.radius, planner)) {
     explored_ =
         std::make_unique<ExploredPlanner>(s.arena_width, s.arena_height, s.robot.radius, planner);
-    explored_config_ = planner;
-    explored_width_ = s.arena_width;
-    explored_height_ = s.arena_height;
-    explored_radius_ = s.robot.radius;
   }
   explored_->reset(goal_);
   explored_active_ = true;
@@ -264,17 +254,18 @@ int NavEnv::scan_hits() {
                          hit_x_.data(), hit_y_.data());
 }
 
-void NavEnv::update_explored_plan() {
+int NavEnv::update_explored_plan() {
   const int hits = scan_hits();
-  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits)) return;
+  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits)) return hits;
   if (explored_->plan({state_.pose.x, state_.pose.y}, explored_path_)) {
     plan_.set_plan(explored_path_);
   } else {
     plan_.clear();
   }
+  return hits;
 }
 
-void NavEnv::update_observation() {
+void NavEnv::update_observation(int hits) {
   std::copy(state_.ranges.begin(), state_.ranges.end(), obs_.ranges.begin());
   const Vec2 to_goal{goal_.x - state_.pose.x, goal_.y - state_.pose.y};
   goal_distance_ = norm(to_goal);
@@ -288,7 +279,7 @@ void NavEnv::update_observation() {
     const Vec2 p{state_.pose.x, state_.pose.y};
     Vec2 target;
     if (plan_sight_margin_ >= 0.0) {
-      const int hits = scan_hits();
+      if (hits < 0) hits = scan_hits();
       target = plan_.subgoal_in_sight(p, lookahead, hit_x_.data(), hit_y_.data(), hits,
                                       scenario_->robot.radius + plan_sight_margin_);
     } else {
@@ -305,8 +296,7 @@ void NavEnv::update_observation() {
 
 StepResult NavEnv::step(Action action) {
   sacnav::step(*scenario_, state_, action, rng_);
-  if (explored_active_) update_explored_plan();
-  update_observation();
+  update_observation(explored_active_ ? update_explored_plan() : -1);
   encoder_.push(obs_, Action{state_.omega, state_.v});
   const RewardConfig& r = config_.reward;
   StepResult result;

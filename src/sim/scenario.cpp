@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/yaml_archive.hpp"
 #include "sim/movers.hpp"
@@ -855,15 +856,12 @@ void validate_scenario(const Scenario& s) {
   if (!(r.omega_min < r.omega_max))
     invalid(s, "robot.omega_max", "must be > omega_min", r.omega_max);
   if (!(r.v_min <= r.v_max)) invalid(s, "robot.v_max", "must be >= v_min", r.v_max);
-  if (!(std::abs(r.v_max) <= kMaxRobotSpeed)) {
-    invalid(s, "robot.v_max",
-            "must be in [-" + number(kMaxRobotSpeed) + ", " + number(kMaxRobotSpeed) + "] m/s",
-            r.v_max);
-  }
-  if (!(std::abs(r.v_min) <= kMaxRobotSpeed)) {
-    invalid(s, "robot.v_min",
-            "must be in [-" + number(kMaxRobotSpeed) + ", " + number(kMaxRobotSpeed) + "] m/s",
-            r.v_min);
+  for (const auto& [key, speed] : {std::pair{"robot.v_max", r.v_max}, {"robot.v_min", r.v_min}}) {
+    if (!(std::abs(speed) <= kMaxRobotSpeed)) {
+      invalid(s, key,
+              "must be in [-" + number(kMaxRobotSpeed) + ", " + number(kMaxRobotSpeed) + "] m/s",
+              speed);
+    }
   }
   if (!(r.max_linear_accel >= 0.0)) {
     invalid(s, "robot.max_linear_accel", "must be >= 0", r.max_linear_accel);

@@ -61,5 +61,17 @@ TEST(PairRunner, RethrowsEitherHalfsExceptionAfterBothFinish) {
   EXPECT_EQ(first + second, 3);
 }
 
+// When both halves throw, the caller gets its own; the worker's is dropped with that run, not
+// thrown by the next one.
+TEST(PairRunner, BothHalvesThrowingLeavesNothingForTheNextRun) {
+  PairRunner pair;
+  EXPECT_THROW(
+      pair.run([] { throw std::runtime_error("here"); }, [] { throw std::logic_error("there"); }),
+      std::runtime_error);
+  int first = 0, second = 0;
+  EXPECT_NO_THROW(pair.run([&] { first = 1; }, [&] { second = 2; }));
+  EXPECT_EQ(first + second, 3);
+}
+
 }  // namespace
 }  // namespace sacnav::nn

@@ -41,6 +41,10 @@ class ExploredPlanner {
   /// finds one. Becomes the current plan that observe() checks.
   bool plan(Vec2 from, std::vector<Vec2>& path);
 
+  /// True if this planner was made with these arguments (so a new episode can reuse it).
+  bool made_for(double arena_width, double arena_height, double robot_radius,
+                const ExploredPlanConfig& config) const;
+
   /// Cells marked so far and plans made since reset() (tests, metrics).
   int marked_cells() const { return marked_; }
   int plans() const { return plans_; }
@@ -52,6 +56,7 @@ class ExploredPlanner {
   bool search(int start, int goal, int tier, std::vector<int>& nodes);
   void mark(int cell);
 
+  double width_, height_, radius_;
   double half_w_, half_h_, cell_;
   ExploredPlanConfig config_;
   int columns_{0}, rows_{0};

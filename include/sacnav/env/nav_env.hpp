@@ -181,13 +181,16 @@ class NavEnv {
   double goal_potential(Vec2 p) const;
 
  private:
-  void update_observation();
+  /// The observation of the current state; `hits` >= 0: the scan's hit points are already in
+  /// hit_x_/hit_y_ (scan_hits() this step), else they are computed where the sub-goal needs them.
+  void update_observation(int hits = -1);
   /// The sub-goal settings of set_global_plan / set_explored_plan, then the first observation.
   void follow_plan(double lookahead, double min_lookahead, double sight_margin);
   /// The current scan's hit points into hit_x_/hit_y_ (world frame); returns their count.
   int scan_hits();
-  /// With an explored plan: marks the scan and plans again where it is blocked.
-  void update_explored_plan();
+  /// With an explored plan: marks the scan and plans again where it is blocked; returns the
+  /// scan's hit count (scan_hits()).
+  int update_explored_plan();
   void sample_start_goal();
   void adopt_scenario(std::shared_ptr<const Scenario> scenario);
   bool uses_field() const;
@@ -200,10 +203,7 @@ class NavEnv {
   double plan_min_lookahead_{0.0};     ///< metres; 0: fixed lookahead
   double plan_sight_margin_{-1.0};     ///< metres; < 0: the sub-goal need not be in line of sight
   std::vector<double> hit_x_, hit_y_;  ///< the scan's hit points, world frame (line of sight)
-  std::unique_ptr<ExploredPlanner> explored_;  ///< made by the first set_explored_plan
-  ExploredPlanConfig explored_config_;
-  double explored_width_{0.0}, explored_height_{0.0};  ///< metres, the arena it was made for
-  double explored_radius_{0.0};                        ///< metres, the robot it was made for
+  std::unique_ptr<ExploredPlanner> explored_;  ///< made by set_explored_plan, reused if it fits
   bool explored_active_{false};
   std::vector<Vec2> explored_path_;
   double goal_distance_{0.0};

@@ -35,8 +35,8 @@ void set_learner_threads(int threads) {
   // between calls, so with N threads each they fight over the cores. Then the matrix products
   // (nearly all the work) get the N threads and ATen's element-wise ops run on one. OpenBLAS
   // built with OpenMP shares LibTorch's pool, so both get N.
-  // With exactly 2 threads the CPU update runs its independent halves (the twin critics, the
-  // actor's two row halves, the critics' and the actor's Adam) on two threads of its own
+  // With exactly 2 threads the CPU update runs its independent halves (the twin critics' passes,
+  // the critics' and the actor's Adam) on two threads of its own
   // (nn::PairRunner), each product single-threaded: measured faster than OpenBLAS's own 2-thread
   // products at every net size (docs/BENCHMARKS.md), and the same bits as 1 thread. More
   // threads: the products get them (OpenBLAS's pool).

@@ -37,12 +37,10 @@ class PairRunner {
       here = std::current_exception();
     }
     join();
+    std::exception_ptr there = failed_;
+    failed_ = nullptr;  // a worker's exception belongs to this run only
     if (here) std::rethrow_exception(here);
-    if (failed_) {
-      std::exception_ptr there = failed_;
-      failed_ = nullptr;
-      std::rethrow_exception(there);
-    }
+    if (there) std::rethrow_exception(there);
   }
 
   /// Tasks the worker has run since construction (tests).

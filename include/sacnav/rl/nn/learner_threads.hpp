@@ -6,9 +6,9 @@
 
 namespace sacnav {
 
-/// Sets the learner's threads. 2: the CPU update runs its independent halves (twin critics, the
-/// actor's row halves, the critics' and actor's Adam) on two threads of its own with
-/// single-threaded products (the same bits as 1 thread). Otherwise OpenBLAS's pool gets
+/// Sets the learner's threads. 2: the CPU update runs its independent halves (the twin critics'
+/// passes, the critics' and the actor's Adam) on two threads of its own with single-threaded
+/// products (the same bits as 1 thread). Otherwise OpenBLAS's pool gets
 /// `threads`. LibTorch's intra-op pool gets the BLAS thread count if OpenBLAS shares it (OpenMP
 /// build) or 1 if OpenBLAS has its own (pthreads build), so the two pools never oversubscribe
 /// the cores; inter-op threads 1.
