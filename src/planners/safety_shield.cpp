@@ -47,6 +47,13 @@ void validate_safety_shield_config(const SafetyShieldConfig& c, const std::strin
   if (!(c.recovery_free >= 0.0 && c.recovery_free <= 100.0)) {
     bad("recovery_free", "must be in [0, 100] m", c.recovery_free);
   }
+  if (!(c.mover_horizon >= 0.0 && c.mover_horizon <= 10.0)) {
+    bad("mover_horizon", "must be in [0, 10] s (0: movers off)", c.mover_horizon);
+  }
+  if (!(c.mover_margin >= 0.0 && c.mover_margin <= 1.0)) {
+    bad("mover_margin", "must be in [0, 1] m", c.mover_margin);
+  }
+  validate_mover_tracker_config(c.tracker, source, "shield.tracker.");
 }
 
 void check_shield_margin(const SafetyShieldConfig& c, double robot_radius,
@@ -64,7 +71,8 @@ SafetyShield::SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, d
     : robot_(robot),
       range_cutoff_(planners_detail::kNoHitFraction * lidar.range_max),
       dt_(dt),
-      config_(config) {
+      config_(config),
+      tracker_(lidar, dt, config.tracker) {
   validate_safety_shield_config(config_, "safety shield");
   SACNAV_DEMAND(dt > 0.0 && lidar.beams > 0);
   for (double angle : planners_detail::beam_angles(lidar)) {
@@ -105,6 +113,8 @@ double SafetyShield::arc_clearance(double omega, double v) const {
 void SafetyShield::reset() {
   held_ = 0;
   recovering_ = 0;
+  tracker_.reset();
+  sent_ = Action{};
 }
 
 Action SafetyShield::filter(const Observation& obs, Action command, double current_v) {
@@ -112,6 +122,21 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
     throw InputError("safety shield: expected " + std::to_string(beam_cos_.size()) +
                      " range readings, got " + std::to_string(obs.ranges.size()));
   }
+  if (config_.mover_horizon > 0.0) {
+    // The robot's motion since the last scan: the arc of the command sent then.
+    Pose2 motion{sent_.v * dt_, 0.0, sent_.omega * dt_};
+    if (std::abs(motion.yaw) > 1e-9) {
+      const double r = sent_.v / sent_.omega;
+      motion.x = r * std::sin(motion.yaw);
+      motion.y = r * (1.0 - std::cos(motion.yaw));
+    }
+    tracker_.update(obs.ranges.data(), static_cast<int>(obs.ranges.size()), motion);
+  }
+  sent_ = filter_command(obs, command, current_v);
+  return sent_;
+}
+
+Action SafetyShield::filter_command(const Observation& obs, Action command, double current_v) {
   if (config_.recovery_after == 0) return limit(obs, command, current_v);
   if (recovering_ > 0) {
     --recovering_;
@@ -157,12 +182,18 @@ Action SafetyShield::recovery_command(const Observation& obs) {
 
 Action SafetyShield::limit(const Observation& obs, Action command, double current_v) {
   hits_ = 0;
-  if (!(command.v > 0.0)) return command;
-  // Hit points that any checked arc can come near (the longest arc is the command's own).
-  double reach = command.v * std::max(config_.horizon, dt_) + robot_.radius + config_.margin;
-  if (robot_.max_linear_accel > 0.0) {
-    reach += command.v * command.v / (2.0 * robot_.max_linear_accel);
-  }
+  const bool movers = !tracker_.moving().empty();
+  if (!(command.v > 0.0) && !movers) return command;
+  // The fastest v the robot can reach within this step (with movers the shield may speed up).
+  const double ceiling_v =
+      !movers ? command.v
+      : robot_.max_linear_accel > 0.0
+          ? std::min(robot_.v_max, current_v + robot_.max_linear_accel * dt_)
+          : robot_.v_max;
+  const double top_v = std::max(command.v, ceiling_v);
+  // Hit points that any checked arc can come near (the longest arc is the fastest's).
+  double reach = top_v * std::max(config_.horizon, dt_) + robot_.radius + config_.margin;
+  if (robot_.max_linear_accel > 0.0) reach += top_v * top_v / (2.0 * robot_.max_linear_accel);
   double now = std::numeric_limits<double>::infinity();  // centre to the nearest hit point
   for (std::size_t k = 0; k < beam_cos_.size(); ++k) {
     const double r = obs.ranges[k];
@@ -178,6 +209,7 @@ Action SafetyShield::limit(const Observation& obs, Action command, double curren
   const double floor_v = robot_.max_linear_accel > 0.0
                              ? std::max(0.0, current_v - robot_.max_linear_accel * dt_)
                              : 0.0;
+  if (movers) return dodge(command, floor_v, ceiling_v);
   if (safe(command.omega, command.v)) return command;
   ++interventions_;
   // Candidates: speeds from the command's down to the floor, at the command's omega and, with
@@ -208,6 +240,65 @@ Action SafetyShield::limit(const Observation& obs, Action command, double curren
     }
   }
   return best;
+}
+
+Action SafetyShield::dodge(Action command, double floor_v, double ceiling_v) {
+  const double horizon = config_.mover_horizon;
+  if (safe(command.omega, command.v) && mover_time(command.omega, command.v) >= horizon) {
+    return command;
+  }
+  ++interventions_;
+  // Every candidate: the command's omega and the steering samples, speeds floor..ceiling.
+  const int n = config_.speed_samples;
+  const int steer = std::max(config_.steer_samples, 1);
+  const double omega_range = robot_.omega_max - robot_.omega_min;
+  Action best{command.omega, floor_v};
+  double best_time = -1.0, best_cost = std::numeric_limits<double>::infinity();
+  for (int j = -1; j < steer; ++j) {
+    const double omega =
+        j < 0 ? command.omega
+              : robot_.omega_min + (steer == 1 ? 0.5 : j / (steer - 1.0)) * omega_range;
+    const double turn = omega_range > 0.0 ? (omega - command.omega) / omega_range : 0.0;
+    const double turn_cost = config_.steer_weight * turn * turn;
+    for (int k = -1; k <= n; ++k) {
+      const double v = k < 0 ? std::clamp(command.v, floor_v, ceiling_v)
+                             : floor_v + (ceiling_v - floor_v) * k / n;
+      if (v > floor_v && !safe(omega, v)) continue;
+      const double dv = robot_.v_max > 0.0 ? (command.v - v) / robot_.v_max : 0.0;
+      const double cost = dv * dv + turn_cost;
+      const double time = mover_time(omega, v);
+      if (time > best_time || (time == best_time && cost < best_cost)) {
+        best = {omega, v};
+        best_time = time;
+        best_cost = cost;
+      }
+    }
+  }
+  return best;
+}
+
+double SafetyShield::mover_time(double omega, double v) const {
+  // The robot along the arc of (omega, v) held, each tracked mover at constant velocity,
+  // checked every kMoverStep seconds.
+  constexpr double kMoverStep = 0.05;
+  const double horizon = config_.mover_horizon;
+  const int samples = static_cast<int>(std::ceil(horizon / kMoverStep - 1e-9));
+  const double reach = robot_.radius + config_.mover_margin;
+  for (int j = 1; j <= samples; ++j) {
+    const double t = std::min(horizon, j * kMoverStep);
+    const double heading = omega * t;
+    double cx = v * t, cy = 0.0;
+    if (std::abs(heading) > 1e-9) {
+      cx = v / omega * std::sin(heading);
+      cy = v / omega * (1.0 - std::cos(heading));
+    }
+    for (const MovingTrack& m : tracker_.moving()) {
+      const double dx = m.x + m.vx * t - cx, dy = m.y + m.vy * t - cy;
+      const double keep = reach + m.radius;
+      if (dx * dx + dy * dy < keep * keep) return t - kMoverStep;
+    }
+  }
+  return horizon;
 }
 
 bool SafetyShield::safe(double omega, double v) const {

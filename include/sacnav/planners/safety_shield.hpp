@@ -17,12 +17,20 @@
 // direction nearest the observation's goal (or sub-goal) along which the robot disc can drive
 // `recovery_free` metres keeping the margin, then drives that way at `recovery_speed`, every
 // command still shielded (as Nav2's recovery behaviours take over from a stuck controller).
+// Moving obstacles (mover_horizon > 0): a MoverTracker on the same scan (planners/mover_tracker.hpp)
+// gives the obstacles that move, with their velocities. A command also has to keep the robot disc
+// `mover_margin` clear of every tracked obstacle extrapolated at constant velocity for
+// `mover_horizon` seconds, the command held that long. Standing still is then not always safe:
+// when the command is not, every candidate (speeds from 0 to v_max, the command's turn rate and the
+// steering samples) is checked, and the one that stays clear longest wins (ties: the cheapest, as
+// above), so the robot waits for a crossing obstacle, drives on ahead of it or turns away.
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
 #include <string>
 #include <vector>
 
 #include "sacnav/env/policy.hpp"
+#include "sacnav/planners/mover_tracker.hpp"
 
 namespace sacnav {
 
@@ -39,6 +47,9 @@ struct SafetyShieldConfig {
   int recovery_steps{15};      ///< steps a recovery lasts
   double recovery_speed{0.1};  ///< m/s once facing the recovery direction
   double recovery_free{0.6};   ///< metres of clear straight travel a recovery direction needs
+  double mover_horizon{0.0};   ///< seconds ahead checked against tracked movers (0: movers off)
+  double mover_margin{0.05};   ///< metres kept between the robot disc and a tracked mover
+  MoverTrackerConfig tracker;  ///< the scan tracker behind mover_horizon
 
   void visit(FieldVisitor& v) {
     v.field("enabled", enabled);
@@ -51,6 +62,9 @@ struct SafetyShieldConfig {
     v.field("recovery_steps", recovery_steps, "steps");
     v.field("recovery_speed", recovery_speed, "m/s");
     v.field("recovery_free", recovery_free, "m");
+    v.field("mover_horizon", mover_horizon, "s (0 = movers off)");
+    v.field("mover_margin", mover_margin, "m");
+    v.section("tracker", tracker);
   }
 };
 /// Throws InputError naming `source` and the key (shield.<key>) for out-of-range values.
@@ -79,15 +93,24 @@ class SafetyShield {
   long recoveries() const { return recoveries_; }
   /// True if (omega, v) keeps the clearance over the horizon against the last filter()'s scan.
   bool safe(double omega, double v) const;
+  /// The tracked movers of the last filter() (robot frame; empty with mover_horizon = 0).
+  const std::vector<MovingTrack>& movers() const { return tracker_.moving(); }
+  /// Seconds (omega, v) held keeps the mover margin against the last filter()'s tracks, up to
+  /// mover_horizon (returned when it never comes closer).
+  double mover_time(double omega, double v) const;
 
  private:
   /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
   /// started now, held for the horizon, then braking at the acceleration limit (if any).
   double arc_clearance(double omega, double v) const;
+  /// filter() after the tracker's update: recovery, then limit().
+  Action filter_command(const Observation& obs, Action command, double current_v);
   /// The shield proper: `command` or the nearest safe command.
   Action limit(const Observation& obs, Action command, double current_v);
   /// The recovery's command for this step (before limit()).
   Action recovery_command(const Observation& obs);
+  /// limit() with tracked movers: the candidate that keeps clear of them longest.
+  Action dodge(Action command, double floor_v, double ceiling_v);
   RobotConfig robot_;
   double range_cutoff_;
   double dt_;
@@ -101,6 +124,8 @@ class SafetyShield {
   long recoveries_{0};
   int held_{0};        ///< consecutive steps at which the sent v was below v_max / 10
   int recovering_{0};  ///< steps of the recovery under way still to send
+  MoverTracker tracker_;
+  Action sent_{};  ///< the last command sent (the robot's motion until the next scan)
 };
 
 /// A policy with the shield after it: act() returns the shielded command and tells the inner

@@ -1,0 +1,129 @@
+#pragma once
+// Moving-obstacle tracker on the range scan: what a deployed stack's obstacle tracker gives its
+// collision monitor (Nav2's dynamic obstacles, leg and people trackers), from the same scan the
+// policy sees and the robot's own motion, with nothing from the simulator.
+//
+// Each scan is cut into segments of consecutive hits whose neighbouring points lie within
+// `join_distance`. A segment is a detection when it is a small object on its own: at least
+// `min_points` points, at most `max_extent` wide, in front of what its two neighbouring beams see
+// (nothing, or something `foreground_gap` farther; a stretch of wall seen at a grazing angle is
+// not). A mover touching a wall or a post is not on its own; for it, a free-space test: a point
+// that lies `free_gap` short of what the scan of `free_lag` scans ago saw along that direction
+// (both beams around it) is in space that was free then; the run of such points in a segment,
+// if at most `max_extent` wide, is a detection too. A detection's centre is the points' mean
+// pushed away from the sensor by 2/pi of its half width (the mean of a circle's visible half).
+// Detections are matched to the tracks' predicted centres (nearest pairs first, within `gate`) in
+// a frame integrated from the robot's motion between scans; a track's velocity is the
+// least-squares slope of its last `history` centres. A track counts as moving when it has been
+// seen `min_age` scans in a row and its speed is in [min_speed, max_speed]: the arc of a static
+// post seen from a moving robot stays below min_speed. Allocation-free after construction; at
+// most kMaxTracks tracks. Defaults chosen on the dynamic validation worlds (docs/SCENARIOS.md).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "sacnav/core/config.hpp"
+#include "sacnav/geom/vec2.hpp"
+#include "sacnav/sim/scenario.hpp"
+
+namespace sacnav {
+
+struct MoverTrackerConfig {
+  double join_distance{0.12};   ///< m, neighbouring points of one segment
+  double max_extent{0.7};      ///< m, widest segment that can be a mover (end to end)
+  int min_points{2};           ///< hits a detection needs
+  double foreground_gap{0.1};  ///< m, the neighbouring beams must read this much farther
+  double gate{0.3};            ///< m, detection to predicted track centre
+  int history{3};              ///< centres in a track's velocity fit (>= 2)
+  int min_age{3};              ///< consecutive scans before a track can count as moving
+  double min_speed{0.12};      ///< m/s, slower tracks are taken as static
+  double max_speed{1.5};       ///< m/s, faster fits are association errors (track restarts)
+  int max_missed{2};           ///< scans a track survives without a detection
+  int free_lag{2};             ///< scans back for the free-space test (0: off)
+  double free_gap{0.05};       ///< m, a point this much short of then-free space is moving
+
+  void visit(FieldVisitor& v) {
+    v.field("join_distance", join_distance, "m");
+    v.field("max_extent", max_extent, "m");
+    v.field("min_points", min_points, "count");
+    v.field("foreground_gap", foreground_gap, "m");
+    v.field("gate", gate, "m");
+    v.field("history", history, "scans");
+    v.field("min_age", min_age, "scans");
+    v.field("min_speed", min_speed, "m/s");
+    v.field("max_speed", max_speed, "m/s");
+    v.field("max_missed", max_missed, "scans");
+    v.field("free_lag", free_lag, "scans (0 = off)");
+    v.field("free_gap", free_gap, "m");
+  }
+};
+/// Throws InputError naming `source` and the key (`<prefix><key>`) for out-of-range values.
+void validate_mover_tracker_config(const MoverTrackerConfig& config, const std::string& source,
+                                   const std::string& prefix);
+
+/// A moving obstacle in the robot frame of the last scan: centre (m), velocity (m/s), radius (m).
+struct MovingTrack {
+  double x{0.0}, y{0.0};
+  double vx{0.0}, vy{0.0};
+  double radius{0.0};
+};
+
+class MoverTracker {
+ public:
+  static constexpr int kMaxTracks = 48;
+  static constexpr int kMaxHistory = 16;
+  static constexpr int kMaxLag = 16;
+
+  /// `lidar`: the sensor whose readings update() gets; `dt`: seconds between scans.
+  MoverTracker(const LidarConfig& lidar, double dt, MoverTrackerConfig config);
+  /// Forgets every track (a new episode).
+  void reset();
+  /// One scan. `motion`: the robot's pose now in the frame of the previous scan (from odometry or
+  /// the executed command); ignored on the first scan after reset(). `ranges` has the lidar's
+  /// beam count (NaN or >= range_max: no hit). The moving tracks are then in moving().
+  void update(const double* ranges, int count, const Pose2& motion);
+  /// Tracks that count as moving, robot frame of the last scan.
+  const std::vector<MovingTrack>& moving() const { return moving_; }
+  /// Every live track (moving or not), for tests and diagnostics.
+  int track_count() const { return tracks_used_; }
+
+ private:
+  struct Detection {
+    double x, y, radius;  ///< odometry frame
+  };
+  struct Track {
+    std::array<double, kMaxHistory> hx{}, hy{};  ///< centres, odometry frame, ring buffer
+    int head{0}, size{0};
+    int age{0}, missed{0};
+    double vx{0.0}, vy{0.0}, radius{0.0};
+    void push(double x, double y, int capacity);
+    double last_x() const { return hx[head]; }
+    double last_y() const { return hy[head]; }
+  };
+  void detect(const double* ranges);
+  /// Marks the hit points that lie in space the scan of free_lag scans ago saw through.
+  void mark_moved();
+  void add_detection(int first, int len);
+  void fit(Track& t) const;
+
+  MoverTrackerConfig config_;
+  double dt_;
+  double range_cutoff_;
+  bool wraps_{false};  ///< the last beam neighbours the first (a full circle)
+  std::vector<double> cos_, sin_;
+  std::vector<double> px_, py_;  ///< robot-frame hit points of the scan (NaN: no hit)
+  std::vector<char> moved_;      ///< per beam: its point lies where the older scan saw through
+  std::vector<double> past_;     ///< (free_lag + 1) scans of ranges, ring buffer
+  std::array<Pose2, kMaxLag + 1> past_pose_{};  ///< their poses, odometry frame
+  int past_head_{0}, past_size_{0};
+  double angle_min_{0.0}, spacing_{0.0};
+  std::vector<Detection> detections_;
+  std::vector<char> claimed_;  ///< per detection: matched to a track
+  std::array<Track, kMaxTracks> tracks_{};
+  int tracks_used_{0};
+  Pose2 pose_{};  ///< the robot in the odometry frame (integrated motions)
+  bool first_{true};
+  std::vector<MovingTrack> moving_;
+};
+
+}  // namespace sacnav

@@ -1,0 +1,321 @@
+#include "sacnav/planners/mover_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planners/beams.hpp"
+#include "sacnav/core/error.hpp"
+
+namespace sacnav {
+
+void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::string& source,
+                                   const std::string& prefix) {
+  auto bad = [&](const char* key, const char* rule, double value) {
+    throw InputError(source + ": " + prefix + key + " " + rule + ", got " + std::to_string(value));
+  };
+  auto metres = [&](const char* key, double value, double lo, double hi) {
+    if (!(value >= lo && value <= hi)) {
+      bad(key, ("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] m").c_str(),
+          value);
+    }
+  };
+  metres("join_distance", c.join_distance, 0.01, 5.0);
+  metres("max_extent", c.max_extent, 0.01, 10.0);
+  metres("foreground_gap", c.foreground_gap, 0.0, 5.0);
+  metres("gate", c.gate, 0.01, 5.0);
+  if (c.min_points < 1 || c.min_points > 1000) bad("min_points", "must be in [1, 1000]", c.min_points);
+  if (c.history < 2 || c.history > MoverTracker::kMaxHistory) {
+    bad("history", "must be in [2, 16] scans", c.history);
+  }
+  if (c.min_age < 2 || c.min_age > 1000) bad("min_age", "must be in [2, 1000] scans", c.min_age);
+  if (!(c.min_speed >= 0.0 && c.min_speed <= 10.0)) {
+    bad("min_speed", "must be in [0, 10] m/s", c.min_speed);
+  }
+  if (!(c.max_speed > c.min_speed && c.max_speed <= 20.0)) {
+    bad("max_speed", "must be above min_speed and at most 20 m/s", c.max_speed);
+  }
+  if (c.max_missed < 0 || c.max_missed > 100) bad("max_missed", "must be in [0, 100] scans", c.max_missed);
+  if (c.free_lag < 0 || c.free_lag > MoverTracker::kMaxLag) {
+    bad("free_lag", "must be in [0, 16] scans", c.free_lag);
+  }
+  metres("free_gap", c.free_gap, 0.0, 5.0);
+}
+
+MoverTracker::MoverTracker(const LidarConfig& lidar, double dt, MoverTrackerConfig config)
+    : config_(config), dt_(dt), range_cutoff_(planners_detail::kNoHitFraction * lidar.range_max) {
+  validate_mover_tracker_config(config_, "mover tracker", "tracker.");
+  SACNAV_DEMAND(dt > 0.0 && lidar.beams > 1);
+  const std::vector<double> angles = planners_detail::beam_angles(lidar);
+  for (double a : angles) {
+    cos_.push_back(std::cos(a));
+    sin_.push_back(std::sin(a));
+  }
+  const double spacing = angles[1] - angles[0];
+  wraps_ = angles.back() - angles.front() + 1.5 * spacing >= 2.0 * kPi;
+  angle_min_ = angles.front();
+  spacing_ = spacing;
+  moved_.resize(angles.size());
+  past_.resize(angles.size() * (config_.free_lag + 1));
+  px_.resize(angles.size());
+  py_.resize(angles.size());
+  detections_.reserve(angles.size());
+  claimed_.resize(lidar.beams);
+  moving_.reserve(kMaxTracks);
+}
+
+void MoverTracker::reset() {
+  tracks_used_ = 0;
+  past_size_ = 0;
+  pose_ = Pose2{};
+  first_ = true;
+  moving_.clear();
+}
+
+void MoverTracker::Track::push(double x, double y, int capacity) {
+  head = (head + 1) % capacity;
+  hx[head] = x;
+  hy[head] = y;
+  size = std::min(size + 1, capacity);
+}
+
+void MoverTracker::fit(Track& t) const {
+  // Least-squares slope of the centres against time (oldest first).
+  const int cap = config_.history;
+  const int n = t.size;
+  if (n < 2) {
+    t.vx = t.vy = 0.0;
+    return;
+  }
+  double st = 0, sx = 0, sy = 0, stt = 0, stx = 0, sty = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = ((t.head - (n - 1 - k)) % cap + cap) % cap;
+    const double time = k * dt_;
+    st += time;
+    sx += t.hx[i];
+    sy += t.hy[i];
+    stt += time * time;
+    stx += time * t.hx[i];
+    sty += time * t.hy[i];
+  }
+  const double den = n * stt - st * st;
+  t.vx = (n * stx - st * sx) / den;
+  t.vy = (n * sty - st * sy) / den;
+}
+
+void MoverTracker::mark_moved() {
+  const int n = static_cast<int>(cos_.size());
+  std::fill(moved_.begin(), moved_.end(), 0);
+  if (config_.free_lag == 0 || past_size_ < config_.free_lag) return;
+  const int cap = config_.free_lag + 1;
+  const int then = ((past_head_ - config_.free_lag + 1) % cap + cap) % cap;  // free_lag scans ago
+  const double* old = past_.data() + static_cast<std::size_t>(then) * n;
+  const Pose2& a = past_pose_[then];
+  // Now's robot frame -> odometry frame -> the older scan's frame.
+  const double cb = std::cos(pose_.yaw), sb = std::sin(pose_.yaw);
+  const double ca = std::cos(a.yaw), sa = std::sin(a.yaw);
+  for (int k = 0; k < n; ++k) {
+    if (std::isnan(px_[k])) continue;
+    const double ox = pose_.x + cb * px_[k] - sb * py_[k] - a.x;
+    const double oy = pose_.y + sb * px_[k] + cb * py_[k] - a.y;
+    const double qx = ca * ox + sa * oy, qy = -sa * ox + ca * oy;
+    const double d = std::hypot(qx, qy);
+    double f = (std::atan2(qy, qx) - angle_min_) / spacing_;
+    if (wraps_) f = std::fmod(f + n, static_cast<double>(n));
+    const int i0 = static_cast<int>(std::floor(f));
+    int i1 = i0 + 1;
+    if (wraps_) i1 %= n;
+    if (i0 < 0 || i1 >= n || i0 >= n) continue;  // outside the older scan's field of view
+    // Both beams around the direction saw farther than the point (no hit: free to range_max).
+    auto free_beyond = [&](int i) {
+      const double r = old[i];
+      return !(r < range_cutoff_) ? d + config_.free_gap < range_cutoff_ : r >= d + config_.free_gap;
+    };
+    moved_[k] = free_beyond(i0) && free_beyond(i1);
+  }
+}
+
+void MoverTracker::add_detection(int first, int len) {
+  const int n = static_cast<int>(cos_.size());
+  const int end = (first + len - 1) % n;
+  const double extent = std::hypot(px_[first] - px_[end], py_[first] - py_[end]);
+  double mx = 0.0, my = 0.0;
+  for (int j = 0; j < len; ++j) {
+    mx += px_[(first + j) % n];
+    my += py_[(first + j) % n];
+  }
+  mx /= len;
+  my /= len;
+  const double radius = 0.5 * extent;
+  const double d = std::hypot(mx, my);
+  if (d > 0.0) {
+    const double push = (2.0 / kPi) * radius / d;
+    mx += push * mx;
+    my += push * my;
+  }
+  // To the odometry frame.
+  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+  detections_.push_back({pose_.x + c * mx - s * my, pose_.y + s * mx + c * my, radius});
+}
+
+void MoverTracker::detect(const double* ranges) {
+  detections_.clear();
+  const int n = static_cast<int>(cos_.size());
+  for (int k = 0; k < n; ++k) {
+    const double r = ranges[k];
+    if (r >= 0.0 && r < range_cutoff_) {
+      px_[k] = r * cos_[k];
+      py_[k] = r * sin_[k];
+    } else {
+      px_[k] = py_[k] = std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  mark_moved();
+  auto hit = [&](int k) { return !std::isnan(px_[k]); };
+  auto joined = [&](int a, int b) {  // neighbouring beams a, b on one segment
+    return hit(a) && hit(b) &&
+           std::hypot(px_[a] - px_[b], py_[a] - py_[b]) <= config_.join_distance;
+  };
+  // Start at a break so that no segment is split by the wrap-around.
+  int start = 0;
+  if (wraps_) {
+    start = -1;
+    for (int k = 0; k < n && start < 0; ++k) {
+      if (!joined((k + n - 1) % n, k)) start = k;
+    }
+    if (start < 0) return;  // one closed segment all around: a wall
+  }
+  int k = 0;
+  while (k < n) {
+    const int first = (start + k) % n;
+    if (!hit(first)) {
+      ++k;
+      continue;
+    }
+    int len = 1;
+    while (k + len < n && joined((start + k + len - 1) % n, (start + k + len) % n)) ++len;
+    const int end = (start + k + len - 1) % n;
+    k += len;
+    const double extent = std::hypot(px_[first] - px_[end], py_[first] - py_[end]);
+    // In front of both neighbouring beams' readings (or of nothing).
+    auto behind = [&](int neighbour, int own) {
+      if (neighbour < 0 || neighbour >= n) return true;  // the scan's edge
+      if (!hit(neighbour)) return true;
+      return ranges[neighbour] >= ranges[own] + config_.foreground_gap;
+    };
+    const int before = wraps_ ? (first + n - 1) % n : first - 1;
+    const int after = wraps_ ? (end + 1) % n : end + 1;
+    if (len >= config_.min_points && extent <= config_.max_extent && behind(before, first) &&
+        behind(after, end)) {
+      add_detection(first, len);
+      continue;
+    }
+    // Not a small object on its own (touching a wall or another obstacle): the run of points
+    // that lie where the older scan saw through, if small enough.
+    int a = -1, b = -1;
+    for (int j = 0; j < len; ++j) {
+      if (!moved_[(first + j) % n]) continue;
+      if (a < 0) a = j;
+      b = j;
+    }
+    if (a < 0 || b - a + 1 < config_.min_points) continue;
+    const int fa = (first + a) % n, fb = (first + b) % n;
+    if (std::hypot(px_[fa] - px_[fb], py_[fa] - py_[fb]) > config_.max_extent) continue;
+    add_detection(fa, b - a + 1);
+  }
+}
+
+void MoverTracker::update(const double* ranges, int count, const Pose2& motion) {
+  SACNAV_DEMAND(count == static_cast<int>(cos_.size()));
+  if (first_) {
+    first_ = false;
+  } else {
+    const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+    pose_ = {pose_.x + c * motion.x - s * motion.y, pose_.y + s * motion.x + c * motion.y,
+             std::remainder(pose_.yaw + motion.yaw, 2.0 * kPi)};
+  }
+  detect(ranges);
+  // Nearest pairs first: repeatedly the closest (track prediction, detection) within the gate.
+  const int tracks = tracks_used_;
+  const int found = static_cast<int>(detections_.size());
+  std::array<int, kMaxTracks> match;
+  match.fill(-1);
+  std::fill(claimed_.begin(), claimed_.end(), 0);  // detections already matched
+  for (;;) {
+    double best = config_.gate;
+    int bt = -1, bd = -1;
+    for (int i = 0; i < tracks; ++i) {
+      if (match[i] >= 0) continue;
+      const Track& t = tracks_[i];
+      const double ahead = (t.missed + 1) * dt_;
+      const double qx = t.last_x() + t.vx * ahead, qy = t.last_y() + t.vy * ahead;
+      for (int j = 0; j < found; ++j) {
+        if (claimed_[j]) continue;
+        const double d = std::hypot(detections_[j].x - qx, detections_[j].y - qy);
+        if (d < best) {
+          best = d;
+          bt = i;
+          bd = j;
+        }
+      }
+    }
+    if (bt < 0) break;
+    match[bt] = bd;
+    claimed_[bd] = 1;
+  }
+  // Update matched tracks, age the rest, drop the lost ones (compacting in place).
+  int kept = 0;
+  for (int i = 0; i < tracks; ++i) {
+    Track t = tracks_[i];
+    if (match[i] >= 0) {
+      const Detection& d = detections_[match[i]];
+      if (t.missed > 0) t.size = 0;  // a gap in the history: the fit restarts
+      t.push(d.x, d.y, config_.history);
+      t.radius = d.radius;
+      t.missed = 0;
+      ++t.age;
+      fit(t);
+      if (std::hypot(t.vx, t.vy) > config_.max_speed) {  // an association error: start over
+        t.size = 0;
+        t.push(d.x, d.y, config_.history);
+        t.age = 1;
+        t.vx = t.vy = 0.0;
+      }
+    } else if (++t.missed > config_.max_missed) {
+      continue;
+    }
+    tracks_[kept++] = t;
+  }
+  tracks_used_ = kept;
+  // New tracks for the detections nobody claimed.
+  for (int j = 0; j < found && tracks_used_ < kMaxTracks; ++j) {
+    if (claimed_[j]) continue;
+    Track& t = tracks_[tracks_used_++];
+    t = Track{};
+    t.push(detections_[j].x, detections_[j].y, config_.history);
+    t.radius = detections_[j].radius;
+    t.age = 1;
+  }
+  // This scan for later free-space tests.
+  if (config_.free_lag > 0) {
+    const int cap = config_.free_lag + 1;
+    past_head_ = (past_head_ + 1) % cap;
+    std::copy(ranges, ranges + count, past_.begin() + static_cast<std::size_t>(past_head_) * count);
+    past_pose_[past_head_] = pose_;
+    past_size_ = std::min(past_size_ + 1, cap);
+  }
+  // The moving ones, in the robot frame.
+  moving_.clear();
+  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+  for (int i = 0; i < tracks_used_; ++i) {
+    const Track& t = tracks_[i];
+    if (t.missed > 0 || t.age < config_.min_age) continue;
+    const double speed = std::hypot(t.vx, t.vy);
+    if (speed < config_.min_speed) continue;
+    const double dx = t.last_x() - pose_.x, dy = t.last_y() - pose_.y;
+    moving_.push_back({c * dx + s * dy, -s * dx + c * dy, c * t.vx + s * t.vy, -s * t.vx + c * t.vy,
+                       t.radius});
+  }
+}
+
+}  // namespace sacnav
