@@ -24,7 +24,8 @@ void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::strin
   metres("max_extent", c.max_extent, 0.01, 10.0);
   metres("foreground_gap", c.foreground_gap, 0.0, 5.0);
   metres("gate", c.gate, 0.01, 5.0);
-  if (c.min_points < 1 || c.min_points > 1000) bad("min_points", "must be in [1, 1000]", c.min_points);
+  if (c.min_points < 1 || c.min_points > 1000)
+    bad("min_points", "must be in [1, 1000]", c.min_points);
   if (c.history < 2 || c.history > MoverTracker::kMaxHistory) {
     bad("history", "must be in [2, 16] scans", c.history);
   }
@@ -35,11 +36,15 @@ void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::strin
   if (!(c.max_speed > c.min_speed && c.max_speed <= 20.0)) {
     bad("max_speed", "must be above min_speed and at most 20 m/s", c.max_speed);
   }
-  if (c.max_missed < 0 || c.max_missed > 100) bad("max_missed", "must be in [0, 100] scans", c.max_missed);
+  if (c.max_missed < 0 || c.max_missed > 100)
+    bad("max_missed", "must be in [0, 100] scans", c.max_missed);
   if (c.free_lag < 0 || c.free_lag > MoverTracker::kMaxLag) {
     bad("free_lag", "must be in [0, 16] scans", c.free_lag);
   }
   metres("free_gap", c.free_gap, 0.0, 5.0);
+  if (c.evidence_scans < 0 || c.evidence_scans > 1000) {
+    bad("evidence_scans", "must be in [0, 1000] scans", c.evidence_scans);
+  }
 }
 
 MoverTracker::MoverTracker(const LidarConfig& lidar, double dt, MoverTrackerConfig config)
@@ -129,13 +134,14 @@ void MoverTracker::mark_moved() {
     // Both beams around the direction saw farther than the point (no hit: free to range_max).
     auto free_beyond = [&](int i) {
       const double r = old[i];
-      return !(r < range_cutoff_) ? d + config_.free_gap < range_cutoff_ : r >= d + config_.free_gap;
+      return !(r < range_cutoff_) ? d + config_.free_gap < range_cutoff_
+                                  : r >= d + config_.free_gap;
     };
     moved_[k] = free_beyond(i0) && free_beyond(i1);
   }
 }
 
-void MoverTracker::add_detection(int first, int len) {
+void MoverTracker::add_detection(int first, int len, bool moved) {
   const int n = static_cast<int>(cos_.size());
   const int end = (first + len - 1) % n;
   const double extent = std::hypot(px_[first] - px_[end], py_[first] - py_[end]);
@@ -155,7 +161,7 @@ void MoverTracker::add_detection(int first, int len) {
   }
   // To the odometry frame.
   const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
-  detections_.push_back({pose_.x + c * mx - s * my, pose_.y + s * mx + c * my, radius});
+  detections_.push_back({pose_.x + c * mx - s * my, pose_.y + s * mx + c * my, radius, moved});
 }
 
 void MoverTracker::detect(const double* ranges) {
@@ -173,8 +179,10 @@ void MoverTracker::detect(const double* ranges) {
   mark_moved();
   auto hit = [&](int k) { return !std::isnan(px_[k]); };
   auto joined = [&](int a, int b) {  // neighbouring beams a, b on one segment
-    return hit(a) && hit(b) &&
-           std::hypot(px_[a] - px_[b], py_[a] - py_[b]) <= config_.join_distance;
+    if (!hit(a) || !hit(b)) return false;
+    // join_distance plus the beam spacing at that range (the sensor's own gap between points).
+    const double reach = config_.join_distance + std::min(ranges[a], ranges[b]) * spacing_;
+    return std::hypot(px_[a] - px_[b], py_[a] - py_[b]) <= reach;
   };
   // Start at a break so that no segment is split by the wrap-around.
   int start = 0;
@@ -207,7 +215,9 @@ void MoverTracker::detect(const double* ranges) {
     const int after = wraps_ ? (end + 1) % n : end + 1;
     if (len >= config_.min_points && extent <= config_.max_extent && behind(before, first) &&
         behind(after, end)) {
-      add_detection(first, len);
+      bool moved = false;
+      for (int j = 0; j < len && !moved; ++j) moved = moved_[(first + j) % n] != 0;
+      add_detection(first, len, moved);
       continue;
     }
     // Not a small object on its own (touching a wall or another obstacle): the run of points
@@ -221,7 +231,7 @@ void MoverTracker::detect(const double* ranges) {
     if (a < 0 || b - a + 1 < config_.min_points) continue;
     const int fa = (first + a) % n, fb = (first + b) % n;
     if (std::hypot(px_[fa] - px_[fb], py_[fa] - py_[fb]) > config_.max_extent) continue;
-    add_detection(fa, b - a + 1);
+    add_detection(fa, b - a + 1, true);
   }
 }
 
@@ -273,6 +283,7 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
       t.push(d.x, d.y, config_.history);
       t.radius = d.radius;
       t.missed = 0;
+      t.evidence = d.moved ? config_.evidence_scans : std::max(0, t.evidence - 1);
       ++t.age;
       fit(t);
       if (std::hypot(t.vx, t.vy) > config_.max_speed) {  // an association error: start over
@@ -294,6 +305,7 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
     t = Track{};
     t.push(detections_[j].x, detections_[j].y, config_.history);
     t.radius = detections_[j].radius;
+    t.evidence = detections_[j].moved ? config_.evidence_scans : 0;
     t.age = 1;
   }
   // This scan for later free-space tests.
@@ -310,11 +322,12 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
   for (int i = 0; i < tracks_used_; ++i) {
     const Track& t = tracks_[i];
     if (t.missed > 0 || t.age < config_.min_age) continue;
+    if (config_.free_lag > 0 && config_.evidence_scans > 0 && t.evidence == 0) continue;
     const double speed = std::hypot(t.vx, t.vy);
     if (speed < config_.min_speed) continue;
     const double dx = t.last_x() - pose_.x, dy = t.last_y() - pose_.y;
-    moving_.push_back({c * dx + s * dy, -s * dx + c * dy, c * t.vx + s * t.vy, -s * t.vx + c * t.vy,
-                       t.radius});
+    moving_.push_back(
+        {c * dx + s * dy, -s * dx + c * dy, c * t.vx + s * t.vy, -s * t.vx + c * t.vy, t.radius});
   }
 }
 

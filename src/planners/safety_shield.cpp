@@ -185,11 +185,10 @@ Action SafetyShield::limit(const Observation& obs, Action command, double curren
   const bool movers = !tracker_.moving().empty();
   if (!(command.v > 0.0) && !movers) return command;
   // The fastest v the robot can reach within this step (with movers the shield may speed up).
-  const double ceiling_v =
-      !movers ? command.v
-      : robot_.max_linear_accel > 0.0
-          ? std::min(robot_.v_max, current_v + robot_.max_linear_accel * dt_)
-          : robot_.v_max;
+  const double ceiling_v = !movers ? command.v
+                           : robot_.max_linear_accel > 0.0
+                               ? std::min(robot_.v_max, current_v + robot_.max_linear_accel * dt_)
+                               : robot_.v_max;
   const double top_v = std::max(command.v, ceiling_v);
   // Hit points that any checked arc can come near (the longest arc is the fastest's).
   double reach = top_v * std::max(config_.horizon, dt_) + robot_.radius + config_.margin;
@@ -278,10 +277,10 @@ Action SafetyShield::dodge(Action command, double floor_v, double ceiling_v) {
 }
 
 double SafetyShield::mover_time(double omega, double v) const {
+  const double horizon = config_.mover_horizon;
   // The robot along the arc of (omega, v) held, each tracked mover at constant velocity,
   // checked every kMoverStep seconds.
   constexpr double kMoverStep = 0.05;
-  const double horizon = config_.mover_horizon;
   const int samples = static_cast<int>(std::ceil(horizon / kMoverStep - 1e-9));
   const double reach = robot_.radius + config_.mover_margin;
   for (int j = 1; j <= samples; ++j) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -283,6 +284,89 @@ TEST(ShieldedPolicy, RandomCommandsNeverCollideWithStaticObstacles) {
   }
   EXPECT_GE(unshielded_collisions, 6);
   EXPECT_GT(interventions, 0);
+}
+
+}  // namespace
+}  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+// A mover crossing the straight line to the goal just when a robot driving it at full speed gets
+// there (x = 0 at t = 3 s): the static shield lets it collide at the crossing. At 0.5 m/s the
+// mover check keeps the robot clear of it more than a second longer, but not to the end: the
+// cheapest clear candidate turns away along the mover's path and the mover catches up. At
+// 0.3 m/s it does not help at all (collision at 3.3 s against 3.4 s): known limits
+// (safety_shield.hpp, docs/SCENARIOS.md), not hidden by this test.
+std::shared_ptr<const Scenario> crossing_scene(double speed) {
+  return std::make_shared<const Scenario>(parse_scenario(
+      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.02, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 1.5, y: 0.0}\n"
+      "lidar: {beams: 108, angle_min_deg: -180.0, angle_max_deg: 176.6666667, range_max: 3.5}\n"
+      "obstacles: [{circle: {x: 0.0, y: " +
+          std::to_string(1.02 / 0.34 * speed) +
+          ", radius: 0.2}, motion: {type: linear, velocity: [0.0, " + std::to_string(-speed) +
+          "]}}]\n",
+      "shield_test"));
+}
+
+/// Full speed, turning toward the goal.
+class Seek final : public Policy {
+ public:
+  Action act(const Observation& obs) override {
+    return {std::clamp(3.0 * obs.goal_angle, -2.0, 2.0), 0.34};
+  }
+  std::string name() const override { return "seek"; }
+};
+
+TEST(ShieldedPolicy, TrackedMoversKeepTheRobotClearOfAFastCrossingLonger) {
+  for (double speed : {0.5}) {
+    const auto s = crossing_scene(speed);
+    Seek straight;
+    const auto raw = roll_out(s, straight);
+    ASSERT_EQ(raw.trajectory.outcome, Outcome::kCollision);
+    EXPECT_TRUE(raw.trajectory.collision_moving);
+    SafetyShieldConfig static_only = on(0.3, 0.03);
+    static_only.steer_samples = 21;
+    ShieldedPolicy without(straight, s->robot, s->lidar, s->sim.dt, static_only);
+    const auto a = roll_out(s, without);
+    ASSERT_EQ(a.trajectory.outcome, Outcome::kCollision);
+    SafetyShieldConfig movers = static_only;
+    movers.mover_horizon = 1.5;
+    ShieldedPolicy with(straight, s->robot, s->lidar, s->sim.dt, movers);
+    const auto b = roll_out(s, with);
+    EXPECT_GT(with.episode_interventions(), 0);
+    // Clear of it at least a second longer (or to the goal).
+    if (b.trajectory.outcome == Outcome::kCollision) {
+      EXPECT_GT(b.trajectory.times.back(), a.trajectory.times.back() + 1.0) << speed;
+    } else {
+      EXPECT_EQ(b.trajectory.outcome, Outcome::kGoal) << speed;
+    }
+  }
+}
+
+TEST(SafetyShield, WithoutTrackedMoversTheMoverCheckChangesNothing) {
+  // Walls only (no small objects the tracker could take for movers): mover_horizon > 0 gives the
+  // commands of the static shield, step for step.
+  const auto s = wide_scene(
+      "[{box: {x: 0.0, y: 0.3, width: 0.2, height: 1.5, yaw: 0.0}},"
+      " {box: {x: 1.0, y: -1.0, width: 1.5, height: 0.2, yaw: 0.5}}]");
+  SafetyShieldConfig a = on(0.3, 0.03);
+  a.steer_samples = 21;
+  a.recovery_after = 10;
+  SafetyShieldConfig b = a;
+  b.mover_horizon = 1.5;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Wild wa(s->robot, seed), wb(s->robot, seed);
+    ShieldedPolicy pa(wa, s->robot, s->lidar, s->sim.dt, a);
+    ShieldedPolicy pb(wb, s->robot, s->lidar, s->sim.dt, b);
+    const auto ra = roll_out(s, pa), rb = roll_out(s, pb);
+    ASSERT_EQ(ra.trajectory.actions.size(), rb.trajectory.actions.size()) << seed;
+    for (std::size_t k = 0; k < ra.trajectory.actions.size(); ++k) {
+      ASSERT_EQ(ra.trajectory.actions[k].omega, rb.trajectory.actions[k].omega) << k;
+      ASSERT_EQ(ra.trajectory.actions[k].v, rb.trajectory.actions[k].v) << k;
+    }
+  }
 }
 
 }  // namespace

@@ -4,19 +4,22 @@
 // policy sees and the robot's own motion, with nothing from the simulator.
 //
 // Each scan is cut into segments of consecutive hits whose neighbouring points lie within
-// `join_distance`. A segment is a detection when it is a small object on its own: at least
-// `min_points` points, at most `max_extent` wide, in front of what its two neighbouring beams see
-// (nothing, or something `foreground_gap` farther; a stretch of wall seen at a grazing angle is
-// not). A mover touching a wall or a post is not on its own; for it, a free-space test: a point
-// that lies `free_gap` short of what the scan of `free_lag` scans ago saw along that direction
-// (both beams around it) is in space that was free then; the run of such points in a segment,
-// if at most `max_extent` wide, is a detection too. A detection's centre is the points' mean
-// pushed away from the sensor by 2/pi of its half width (the mean of a circle's visible half).
-// Detections are matched to the tracks' predicted centres (nearest pairs first, within `gate`) in
-// a frame integrated from the robot's motion between scans; a track's velocity is the
-// least-squares slope of its last `history` centres. A track counts as moving when it has been
-// seen `min_age` scans in a row and its speed is in [min_speed, max_speed]: the arc of a static
-// post seen from a moving robot stays below min_speed. Allocation-free after construction; at
+// `join_distance` plus the beam spacing at their range. A segment is a detection when it is a small
+// object on its own: at least `min_points` points, at most `max_extent` wide, in front of what its
+// two neighbouring beams see (nothing, or something `foreground_gap` farther; a stretch of wall
+// seen at a grazing angle is not). A mover touching a wall or a post is not on its own; for it, a
+// free-space test: a point that lies `free_gap` short of what the scan of `free_lag` scans ago saw
+// along that direction (both beams around it) is in space that was free then; the run of such
+// points in a segment, if at most `max_extent` wide, is a detection too. A detection's centre is
+// the points' mean pushed away from the sensor by 2/pi of its half width (the mean of a circle's
+// visible half). Detections are matched to the tracks' predicted centres (nearest pairs first,
+// within `gate`) in a frame integrated from the robot's motion between scans; a track's velocity is
+// the least-squares slope of its last `history` centres. A track counts as moving when it has been
+// seen `min_age` scans in a row, its speed is in [min_speed, max_speed] and (with free_lag > 0 and
+// evidence_scans > 0) one of its last `evidence_scans` detections had points in formerly free
+// space: the visible part of a static box or post changes as the robot moves and its centre
+// seems to move, but nothing of it ever stands where the scan saw through. Allocation-free after
+// construction; at
 // most kMaxTracks tracks. Defaults chosen on the dynamic validation worlds (docs/SCENARIOS.md).
 #include <array>
 #include <string>
@@ -29,7 +32,7 @@
 namespace sacnav {
 
 struct MoverTrackerConfig {
-  double join_distance{0.12};   ///< m, neighbouring points of one segment
+  double join_distance{0.12};  ///< m, neighbouring points of one segment
   double max_extent{0.7};      ///< m, widest segment that can be a mover (end to end)
   int min_points{2};           ///< hits a detection needs
   double foreground_gap{0.1};  ///< m, the neighbouring beams must read this much farther
@@ -40,6 +43,7 @@ struct MoverTrackerConfig {
   double max_speed{1.5};       ///< m/s, faster fits are association errors (track restarts)
   int max_missed{2};           ///< scans a track survives without a detection
   int free_lag{2};             ///< scans back for the free-space test (0: off)
+  int evidence_scans{10};      ///< a track counts as moving this long after free-space evidence
   double free_gap{0.05};       ///< m, a point this much short of then-free space is moving
 
   void visit(FieldVisitor& v) {
@@ -54,6 +58,7 @@ struct MoverTrackerConfig {
     v.field("max_speed", max_speed, "m/s");
     v.field("max_missed", max_missed, "scans");
     v.field("free_lag", free_lag, "scans (0 = off)");
+    v.field("evidence_scans", evidence_scans, "scans (0 = no evidence needed)");
     v.field("free_gap", free_gap, "m");
   }
 };
@@ -90,11 +95,13 @@ class MoverTracker {
  private:
   struct Detection {
     double x, y, radius;  ///< odometry frame
+    bool moved;           ///< has points where the older scan saw through
   };
   struct Track {
     std::array<double, kMaxHistory> hx{}, hy{};  ///< centres, odometry frame, ring buffer
     int head{0}, size{0};
     int age{0}, missed{0};
+    int evidence{0};  ///< scans left since a detection with points in formerly free space
     double vx{0.0}, vy{0.0}, radius{0.0};
     void push(double x, double y, int capacity);
     double last_x() const { return hx[head]; }
@@ -103,7 +110,7 @@ class MoverTracker {
   void detect(const double* ranges);
   /// Marks the hit points that lie in space the scan of free_lag scans ago saw through.
   void mark_moved();
-  void add_detection(int first, int len);
+  void add_detection(int first, int len, bool moved);
   void fit(Track& t) const;
 
   MoverTrackerConfig config_;

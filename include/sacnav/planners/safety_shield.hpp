@@ -17,13 +17,16 @@
 // direction nearest the observation's goal (or sub-goal) along which the robot disc can drive
 // `recovery_free` metres keeping the margin, then drives that way at `recovery_speed`, every
 // command still shielded (as Nav2's recovery behaviours take over from a stuck controller).
-// Moving obstacles (mover_horizon > 0): a MoverTracker on the same scan (planners/mover_tracker.hpp)
-// gives the obstacles that move, with their velocities. A command also has to keep the robot disc
-// `mover_margin` clear of every tracked obstacle extrapolated at constant velocity for
-// `mover_horizon` seconds, the command held that long. Standing still is then not always safe:
-// when the command is not, every candidate (speeds from 0 to v_max, the command's turn rate and the
-// steering samples) is checked, and the one that stays clear longest wins (ties: the cheapest, as
-// above), so the robot waits for a crossing obstacle, drives on ahead of it or turns away.
+// Moving obstacles (mover_horizon > 0): a MoverTracker on the same scan
+// (planners/mover_tracker.hpp) gives the obstacles that move, with their velocities. A command also
+// has to keep the robot disc `mover_margin` clear of every tracked obstacle extrapolated at
+// constant velocity for `mover_horizon` seconds, the command held that long. Standing still is then
+// not always safe: when the command is not, every candidate (speeds from 0 to v_max, the command's
+// turn rate and the steering samples) is checked, and the one that stays clear longest wins (ties:
+// the cheapest, as above), so the robot waits for a crossing obstacle, drives on ahead of it or
+// turns away. Known limit: turning is cheaper than stopping, so against a mover faster than the
+// robot it may flee along the mover's path, clear for the horizon and caught later (tests/planners/
+// safety_shield_test.cpp).
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
 #include <string>
