@@ -26,8 +26,9 @@ void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::strin
   metres("gate", c.gate, 0.01, 5.0);
   if (c.min_points < 1 || c.min_points > 1000)
     bad("min_points", "must be in [1, 1000]", c.min_points);
-  if (c.history < 2 || c.history > MoverTracker::kMaxHistory) {
-    bad("history", "must be in [2, 16] scans", c.history);
+  metres("position_noise", c.position_noise, 0.001, 1.0);
+  if (!(c.accel_noise > 0.0 && c.accel_noise <= 100.0)) {
+    bad("accel_noise", "must be in (0, 100] m/s^2", c.accel_noise);
   }
   if (c.min_age < 2 || c.min_age > 1000) bad("min_age", "must be in [2, 1000] scans", c.min_age);
   if (!(c.min_speed >= 0.0 && c.min_speed <= 10.0)) {
@@ -42,6 +43,7 @@ void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::strin
     bad("free_lag", "must be in [0, 16] scans", c.free_lag);
   }
   metres("free_gap", c.free_gap, 0.0, 5.0);
+  metres("free_range", c.free_range, 0.0, 100.0);
   if (c.evidence_scans < 0 || c.evidence_scans > 1000) {
     bad("evidence_scans", "must be in [0, 1000] scans", c.evidence_scans);
   }
@@ -77,35 +79,41 @@ void MoverTracker::reset() {
   moving_.clear();
 }
 
-void MoverTracker::Track::push(double x, double y, int capacity) {
-  head = (head + 1) % capacity;
-  hx[head] = x;
-  hy[head] = y;
-  size = std::min(size + 1, capacity);
+void MoverTracker::start(Track& t, const Detection& d) const {
+  t = Track{};
+  t.x = d.x;
+  t.y = d.y;
+  t.radius = d.radius;
+  t.p00 = config_.position_noise * config_.position_noise;
+  t.p11 = config_.max_speed * config_.max_speed / 4.0;  // any speed up to about max_speed
+  t.evidence = d.moved ? config_.evidence_scans : 0;
+  t.age = 1;
 }
 
-void MoverTracker::fit(Track& t) const {
-  // Least-squares slope of the centres against time (oldest first).
-  const int cap = config_.history;
-  const int n = t.size;
-  if (n < 2) {
-    t.vx = t.vy = 0.0;
-    return;
-  }
-  double st = 0, sx = 0, sy = 0, stt = 0, stx = 0, sty = 0;
-  for (int k = 0; k < n; ++k) {
-    const int i = ((t.head - (n - 1 - k)) % cap + cap) % cap;
-    const double time = k * dt_;
-    st += time;
-    sx += t.hx[i];
-    sy += t.hy[i];
-    stt += time * time;
-    stx += time * t.hx[i];
-    sty += time * t.hy[i];
-  }
-  const double den = n * stt - st * st;
-  t.vx = (n * stx - st * sx) / den;
-  t.vy = (n * sty - st * sy) / den;
+void MoverTracker::predict(Track& t) const {
+  const double dt = dt_, q = config_.accel_noise * config_.accel_noise;
+  t.x += t.vx * dt;
+  t.y += t.vy * dt;
+  const double p00 = t.p00 + 2.0 * dt * t.p01 + dt * dt * t.p11 + q * dt * dt * dt * dt / 4.0;
+  const double p01 = t.p01 + dt * t.p11 + q * dt * dt * dt / 2.0;
+  t.p11 += q * dt * dt;
+  t.p00 = p00;
+  t.p01 = p01;
+}
+
+void MoverTracker::correct(Track& t, const Detection& d) const {
+  const double r = config_.position_noise * config_.position_noise;
+  const double s = t.p00 + r;
+  const double k0 = t.p00 / s, k1 = t.p01 / s;
+  const double ex = d.x - t.x, ey = d.y - t.y;
+  t.x += k0 * ex;
+  t.y += k0 * ey;
+  t.vx += k1 * ex;
+  t.vy += k1 * ey;
+  const double p00 = (1.0 - k0) * t.p00, p01 = (1.0 - k0) * t.p01;
+  t.p11 -= k1 * t.p01;
+  t.p00 = p00;
+  t.p01 = p01;
 }
 
 void MoverTracker::mark_moved() {
@@ -120,7 +128,9 @@ void MoverTracker::mark_moved() {
   const double cb = std::cos(pose_.yaw), sb = std::sin(pose_.yaw);
   const double ca = std::cos(a.yaw), sa = std::sin(a.yaw);
   for (int k = 0; k < n; ++k) {
-    if (std::isnan(px_[k])) continue;
+    // Farther out the older scan's beams are too far apart: a corner between two of them
+    // passes for free space.
+    if (std::isnan(px_[k]) || std::hypot(px_[k], py_[k]) > config_.free_range) continue;
     const double ox = pose_.x + cb * px_[k] - sb * py_[k] - a.x;
     const double oy = pose_.y + sb * px_[k] + cb * py_[k] - a.y;
     const double qx = ca * ox + sa * oy, qy = -sa * ox + ca * oy;
@@ -132,9 +142,11 @@ void MoverTracker::mark_moved() {
     if (wraps_) i1 %= n;
     if (i0 < 0 || i1 >= n || i0 >= n) continue;  // outside the older scan's field of view
     // Both beams around the direction saw farther than the point (no hit: free to range_max).
+    // A beam that hit nothing saw free space to its range, but near that limit an object a
+    // little farther than the point is just out of reach: only up to 90 % of it.
     auto free_beyond = [&](int i) {
       const double r = old[i];
-      return !(r < range_cutoff_) ? d + config_.free_gap < range_cutoff_
+      return !(r < range_cutoff_) ? d + config_.free_gap < 0.9 * range_cutoff_
                                   : r >= d + config_.free_gap;
     };
     moved_[k] = free_beyond(i0) && free_beyond(i1);
@@ -244,6 +256,7 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
     pose_ = {pose_.x + c * motion.x - s * motion.y, pose_.y + s * motion.x + c * motion.y,
              std::remainder(pose_.yaw + motion.yaw, 2.0 * kPi)};
   }
+  for (int i = 0; i < tracks_used_; ++i) predict(tracks_[i]);
   detect(ranges);
   // Nearest pairs first: repeatedly the closest (track prediction, detection) within the gate.
   const int tracks = tracks_used_;
@@ -257,8 +270,7 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
     for (int i = 0; i < tracks; ++i) {
       if (match[i] >= 0) continue;
       const Track& t = tracks_[i];
-      const double ahead = (t.missed + 1) * dt_;
-      const double qx = t.last_x() + t.vx * ahead, qy = t.last_y() + t.vy * ahead;
+      const double qx = t.x, qy = t.y;  // predicted to this scan
       for (int j = 0; j < found; ++j) {
         if (claimed_[j]) continue;
         const double d = std::hypot(detections_[j].x - qx, detections_[j].y - qy);
@@ -273,25 +285,18 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
     match[bt] = bd;
     claimed_[bd] = 1;
   }
-  // Update matched tracks, age the rest, drop the lost ones (compacting in place).
+  // Correct matched tracks, age the rest, drop the lost ones (compacting in place).
   int kept = 0;
   for (int i = 0; i < tracks; ++i) {
     Track t = tracks_[i];
     if (match[i] >= 0) {
       const Detection& d = detections_[match[i]];
-      if (t.missed > 0) t.size = 0;  // a gap in the history: the fit restarts
-      t.push(d.x, d.y, config_.history);
+      correct(t, d);
       t.radius = d.radius;
       t.missed = 0;
-      t.evidence = d.moved ? config_.evidence_scans : std::max(0, t.evidence - 1);
       ++t.age;
-      fit(t);
-      if (std::hypot(t.vx, t.vy) > config_.max_speed) {  // an association error: start over
-        t.size = 0;
-        t.push(d.x, d.y, config_.history);
-        t.age = 1;
-        t.vx = t.vy = 0.0;
-      }
+      t.evidence = d.moved ? config_.evidence_scans : std::max(0, t.evidence - 1);
+      if (std::hypot(t.vx, t.vy) > config_.max_speed) start(t, d);  // an association error
     } else if (++t.missed > config_.max_missed) {
       continue;
     }
@@ -300,14 +305,9 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
   tracks_used_ = kept;
   // New tracks for the detections nobody claimed.
   for (int j = 0; j < found && tracks_used_ < kMaxTracks; ++j) {
-    if (claimed_[j]) continue;
-    Track& t = tracks_[tracks_used_++];
-    t = Track{};
-    t.push(detections_[j].x, detections_[j].y, config_.history);
-    t.radius = detections_[j].radius;
-    t.evidence = detections_[j].moved ? config_.evidence_scans : 0;
-    t.age = 1;
+    if (!claimed_[j]) start(tracks_[tracks_used_++], detections_[j]);
   }
+
   // This scan for later free-space tests.
   if (config_.free_lag > 0) {
     const int cap = config_.free_lag + 1;
@@ -325,7 +325,7 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
     if (config_.free_lag > 0 && config_.evidence_scans > 0 && t.evidence == 0) continue;
     const double speed = std::hypot(t.vx, t.vy);
     if (speed < config_.min_speed) continue;
-    const double dx = t.last_x() - pose_.x, dy = t.last_y() - pose_.y;
+    const double dx = t.x - pose_.x, dy = t.y - pose_.y;
     moving_.push_back(
         {c * dx + s * dy, -s * dx + c * dy, c * t.vx + s * t.vy, -s * t.vx + c * t.vy, t.radius});
   }

@@ -252,7 +252,8 @@ Action SafetyShield::dodge(Action command, double floor_v, double ceiling_v) {
   const int steer = std::max(config_.steer_samples, 1);
   const double omega_range = robot_.omega_max - robot_.omega_min;
   Action best{command.omega, floor_v};
-  double best_time = -1.0, best_cost = std::numeric_limits<double>::infinity();
+  double best_time = -1.0, best_clear = -std::numeric_limits<double>::infinity();
+  double best_cost = std::numeric_limits<double>::infinity();
   for (int j = -1; j < steer; ++j) {
     const double omega =
         j < 0 ? command.omega
@@ -265,10 +266,19 @@ Action SafetyShield::dodge(Action command, double floor_v, double ceiling_v) {
       if (v > floor_v && !safe(omega, v)) continue;
       const double dv = robot_.v_max > 0.0 ? (command.v - v) / robot_.v_max : 0.0;
       const double cost = dv * dv + turn_cost;
-      const double time = mover_time(omega, v);
-      if (time > best_time || (time == best_time && cost < best_cost)) {
+      double clear = 0.0;
+      const double time = mover_check(omega, v, clear);
+      // Clear longest; among those clear to the horizon the cheapest; among those that are not,
+      // the one that comes least close (inside the margin already: the one moving away most).
+      bool better = time > best_time;
+      if (time == best_time) {
+        better = time >= horizon ? cost < best_cost
+                                 : clear > best_clear || (clear == best_clear && cost < best_cost);
+      }
+      if (better) {
         best = {omega, v};
         best_time = time;
+        best_clear = clear;
         best_cost = cost;
       }
     }
@@ -277,7 +287,14 @@ Action SafetyShield::dodge(Action command, double floor_v, double ceiling_v) {
 }
 
 double SafetyShield::mover_time(double omega, double v) const {
+  double clear = 0.0;
+  return mover_check(omega, v, clear);
+}
+
+double SafetyShield::mover_check(double omega, double v, double& clear) const {
   const double horizon = config_.mover_horizon;
+  clear = std::numeric_limits<double>::infinity();
+  double time = horizon;
   // The robot along the arc of (omega, v) held, each tracked mover at constant velocity,
   // checked every kMoverStep seconds.
   constexpr double kMoverStep = 0.05;
@@ -293,11 +310,12 @@ double SafetyShield::mover_time(double omega, double v) const {
     }
     for (const MovingTrack& m : tracker_.moving()) {
       const double dx = m.x + m.vx * t - cx, dy = m.y + m.vy * t - cy;
-      const double keep = reach + m.radius;
-      if (dx * dx + dy * dy < keep * keep) return t - kMoverStep;
+      const double gap = std::sqrt(dx * dx + dy * dy) - (reach + m.radius);
+      clear = std::min(clear, gap);
+      if (gap < 0.0 && time >= horizon) time = t - kMoverStep;
     }
   }
-  return horizon;
+  return time;
 }
 
 bool SafetyShield::safe(double omega, double v) const {

@@ -135,11 +135,7 @@ TEST(MoverTracker, WallsAndCornersFromAMovingRobotAreNotMovers) {
     // Straight and turning right: nothing. Turning left, the 0.5 m box's visible faces change
     // while its nearest points stand in space a scan two back saw free past its corner: up to
     // 16 of 40 scans report it moving (a known false positive, docs/SCENARIOS.md).
-    if (omega > 0.0) {
-      EXPECT_LE(moving, 16) << "omega " << omega;
-    } else {
-      EXPECT_EQ(moving, 0) << "omega " << omega;
-    }
+    EXPECT_EQ(moving, 0) << "omega " << omega;
   }
 }
 
@@ -208,8 +204,8 @@ TEST(MoverTracker, ConfigErrorsNameTheKey) {
     return std::string("accepted");
   };
   EXPECT_NE(message([](SafetyShieldConfig& c) {
-              c.tracker.history = 1;
-            }).find("deploy.yaml: shield.tracker.history"),
+              c.tracker.accel_noise = 0.0;
+            }).find("deploy.yaml: shield.tracker.accel_noise"),
             std::string::npos);
   EXPECT_NE(message([](SafetyShieldConfig& c) {
               c.tracker.max_speed = c.tracker.min_speed;

@@ -320,7 +320,7 @@ class Seek final : public Policy {
 };
 
 TEST(ShieldedPolicy, TrackedMoversKeepTheRobotClearOfAFastCrossingLonger) {
-  for (double speed : {0.5}) {
+  for (double speed : {0.2, 0.3, 0.4, 0.5}) {
     const auto s = crossing_scene(speed);
     Seek straight;
     const auto raw = roll_out(s, straight);
@@ -336,12 +336,7 @@ TEST(ShieldedPolicy, TrackedMoversKeepTheRobotClearOfAFastCrossingLonger) {
     ShieldedPolicy with(straight, s->robot, s->lidar, s->sim.dt, movers);
     const auto b = roll_out(s, with);
     EXPECT_GT(with.episode_interventions(), 0);
-    // Clear of it at least a second longer (or to the goal).
-    if (b.trajectory.outcome == Outcome::kCollision) {
-      EXPECT_GT(b.trajectory.times.back(), a.trajectory.times.back() + 1.0) << speed;
-    } else {
-      EXPECT_EQ(b.trajectory.outcome, Outcome::kGoal) << speed;
-    }
+    EXPECT_EQ(b.trajectory.outcome, Outcome::kGoal) << speed;
   }
 }
 

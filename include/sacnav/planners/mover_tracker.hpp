@@ -32,19 +32,21 @@
 namespace sacnav {
 
 struct MoverTrackerConfig {
-  double join_distance{0.12};  ///< m, neighbouring points of one segment
-  double max_extent{0.7};      ///< m, widest segment that can be a mover (end to end)
-  int min_points{2};           ///< hits a detection needs
-  double foreground_gap{0.1};  ///< m, the neighbouring beams must read this much farther
-  double gate{0.3};            ///< m, detection to predicted track centre
-  int history{3};              ///< centres in a track's velocity fit (>= 2)
-  int min_age{3};              ///< consecutive scans before a track can count as moving
-  double min_speed{0.12};      ///< m/s, slower tracks are taken as static
-  double max_speed{1.5};       ///< m/s, faster fits are association errors (track restarts)
-  int max_missed{2};           ///< scans a track survives without a detection
-  int free_lag{2};             ///< scans back for the free-space test (0: off)
-  int evidence_scans{10};      ///< a track counts as moving this long after free-space evidence
-  double free_gap{0.05};       ///< m, a point this much short of then-free space is moving
+  double join_distance{0.12};   ///< m, neighbouring points of one segment
+  double max_extent{0.7};       ///< m, widest segment that can be a mover (end to end)
+  int min_points{2};            ///< hits a detection needs
+  double foreground_gap{0.1};   ///< m, the neighbouring beams must read this much farther
+  double gate{0.3};             ///< m, detection to predicted track centre
+  double position_noise{0.03};  ///< m, standard deviation of a detection's centre (Kalman R)
+  double accel_noise{1.0};      ///< m/s^2, standard deviation of a mover's acceleration (Kalman Q)
+  int min_age{3};               ///< consecutive scans before a track can count as moving
+  double min_speed{0.12};       ///< m/s, slower tracks are taken as static
+  double max_speed{1.5};        ///< m/s, faster fits are association errors (track restarts)
+  int max_missed{2};            ///< scans a track survives without a detection
+  int free_lag{2};              ///< scans back for the free-space test (0: off)
+  int evidence_scans{10};       ///< a track counts as moving this long after free-space evidence
+  double free_gap{0.05};        ///< m, a point this much short of then-free space is moving
+  double free_range{2.5};       ///< m, farthest point the free-space test judges (beams spread)
 
   void visit(FieldVisitor& v) {
     v.field("join_distance", join_distance, "m");
@@ -52,7 +54,8 @@ struct MoverTrackerConfig {
     v.field("min_points", min_points, "count");
     v.field("foreground_gap", foreground_gap, "m");
     v.field("gate", gate, "m");
-    v.field("history", history, "scans");
+    v.field("position_noise", position_noise, "m");
+    v.field("accel_noise", accel_noise, "m/s^2");
     v.field("min_age", min_age, "scans");
     v.field("min_speed", min_speed, "m/s");
     v.field("max_speed", max_speed, "m/s");
@@ -60,6 +63,7 @@ struct MoverTrackerConfig {
     v.field("free_lag", free_lag, "scans (0 = off)");
     v.field("evidence_scans", evidence_scans, "scans (0 = no evidence needed)");
     v.field("free_gap", free_gap, "m");
+    v.field("free_range", free_range, "m");
   }
 };
 /// Throws InputError naming `source` and the key (`<prefix><key>`) for out-of-range values.
@@ -76,7 +80,6 @@ struct MovingTrack {
 class MoverTracker {
  public:
   static constexpr int kMaxTracks = 48;
-  static constexpr int kMaxHistory = 16;
   static constexpr int kMaxLag = 16;
 
   /// `lidar`: the sensor whose readings update() gets; `dt`: seconds between scans.
@@ -97,21 +100,21 @@ class MoverTracker {
     double x, y, radius;  ///< odometry frame
     bool moved;           ///< has points where the older scan saw through
   };
+  /// A constant-velocity Kalman filter per track; x and y share one covariance (same noise).
   struct Track {
-    std::array<double, kMaxHistory> hx{}, hy{};  ///< centres, odometry frame, ring buffer
-    int head{0}, size{0};
+    double x{0.0}, y{0.0};                ///< centre, odometry frame
+    double p00{0.0}, p01{0.0}, p11{0.0};  ///< covariance of (position, velocity) per axis
     int age{0}, missed{0};
     int evidence{0};  ///< scans left since a detection with points in formerly free space
     double vx{0.0}, vy{0.0}, radius{0.0};
-    void push(double x, double y, int capacity);
-    double last_x() const { return hx[head]; }
-    double last_y() const { return hy[head]; }
   };
+  void start(Track& t, const Detection& d) const;
+  void predict(Track& t) const;
+  void correct(Track& t, const Detection& d) const;
   void detect(const double* ranges);
   /// Marks the hit points that lie in space the scan of free_lag scans ago saw through.
   void mark_moved();
   void add_detection(int first, int len, bool moved);
-  void fit(Track& t) const;
 
   MoverTrackerConfig config_;
   double dt_;

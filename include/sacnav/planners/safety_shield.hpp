@@ -112,6 +112,9 @@ class SafetyShield {
   Action limit(const Observation& obs, Action command, double current_v);
   /// The recovery's command for this step (before limit()).
   Action recovery_command(const Observation& obs);
+  /// mover_time(), and in `clear` the smallest gap (m, negative inside the margin) to any tracked
+  /// mover over the horizon.
+  double mover_check(double omega, double v, double& clear) const;
   /// limit() with tracked movers: the candidate that keeps clear of them longest.
   Action dodge(Action command, double floor_v, double ceiling_v);
   RobotConfig robot_;
