@@ -159,6 +159,24 @@ if(SACNAV_BUILD_TESTS)
                    --sim $<TARGET_FILE:sacnav_sim> --planner-node $<TARGET_FILE:sacnav_planner>
                    --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_moving)
   set_tests_properties(ros_e2e_moving PROPERTIES TIMEOUT 150 LABELS ros RUN_SERIAL TRUE)
+  # The shield's mover check on ROS: generalist-dynamic behind the committed generalist config plus
+  # shield/mover_horizon 1.5 must reach the goal past a person crossing at 0.5 m/s
+  # (tests/ros/crossing_fast.yaml; without the check it collides). The policy file is required.
+  if(_sacnav_policy_target)
+    add_test(NAME ros_e2e_moving_generalist
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/ros/e2e_moving_test.py
+                     --sim $<TARGET_FILE:sacnav_sim> --planner-node $<TARGET_FILE:sacnav_planner>
+                     --scenario ${PROJECT_SOURCE_DIR}/tests/ros/crossing_fast.yaml
+                     --policy ${PROJECT_SOURCE_DIR}/models/generalist-dynamic.sacnav
+                     --config ${CMAKE_CURRENT_SOURCE_DIR}/config/generalist.yaml
+                     --param shield/mover_horizon=1.5 --require-goal
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_moving_generalist)
+    set_tests_properties(ros_e2e_moving_generalist PROPERTIES TIMEOUT 150 LABELS ros
+                         RUN_SERIAL TRUE)
+  else()
+    message(STATUS "sacnav: ros_e2e_moving_generalist not registered: the planner node has no "
+                   "policy loader")
+  endif()
   # The generalist policy (models/generalist.sacnav, its lidar block in config/generalist.yaml)
   # on a held-out generated world: to the goal, then along the world's global plan on the plan
   # topic. The policy file is required: a missing one fails the test, it is not skipped.

@@ -2,7 +2,8 @@
 """End-to-end test of a moving obstacle in the ROS 1 adapter (issue 15).
 
 sacnav_sim runs tests/ros/crossing.yaml, where a person (a circle) walks back and forth across the
-line from start to goal; sacnav_planner (a classical planner, DWA by default) drives to the goal.
+line from start to goal; sacnav_planner (a classical planner, DWA by default, or a policy with
+--policy/--config/--param) drives to the goal.
 The test watches odometry, the simulator's obstacle markers and its collision topic, and checks
 that what happened is reported, whichever it was:
   - the goal was reached with no collision report, and the robot never overlapped the person
@@ -10,7 +11,7 @@ that what happened is reported, whichever it was:
   - a collision was reported on /sacnav_sim/collision and in the simulator's log as "collision
     with a moving obstacle", and the poses confirm the contact.
 A silent overlap, a report without contact, a stuck person, or neither goal nor collision within
-the time bound fails. The outcome is written to OUT/e2e_moving.json.
+the time bound fails; with --require-goal a reported collision fails too. The outcome is written to OUT/e2e_moving.json.
 
 Reuses the process machinery of tests/ros/e2e_test.py (own master on a free port, every process
 stopped by PID, a hard deadline). Run with Debian's /usr/bin/python3.
@@ -90,7 +91,20 @@ def run(args, port, procs, outcome):
                               "_time_scale:=%g" % args.time_scale, "_publish_clock:=true",
                               "_laser/beams:=360", "_laser/mounting_yaw_deg:=90.0",
                               "_laser/angle_min_deg:=-270.0", "_laser/angle_max_deg:=89.0"])
-    planner = procs.start("planner", [args.planner_node, "_planner:=" + args.planner])
+    if args.policy:
+        # A learned policy with its committed config (as `rosparam load FILE /planner`) and any
+        # --param overrides; else the classical planner.
+        if args.config:
+            with open(args.config) as f:
+                for key, value in (yaml.safe_load(f) or {}).items():
+                    rospy.set_param("/planner/%s" % key, value)
+        for item in args.param:
+            key, _, text = item.partition("=")
+            rospy.set_param("/planner/%s" % key, yaml.safe_load(text))
+        planner = procs.start("planner", [args.planner_node, "__name:=planner",
+                                          "_policy:=" + args.policy])
+    else:
+        planner = procs.start("planner", [args.planner_node, "_planner:=" + args.planner])
     base.wait_for(lambda: status().get("state") == "no_goal", 30.0, "planner status 'no_goal'")
     goal_pub = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
     goal = PoseStamped()
@@ -162,6 +176,9 @@ def run(args, port, procs, outcome):
             raise base.Failure("a collision was reported but the robot kept %.3f m from the person"
                                % gap)
         outcome["result"] = "collision_moving reported"
+        if args.require_goal:
+            raise base.Failure("collision with the moving obstacle after %.1f simulated s (reported "
+                               "correctly; --require-goal)" % elapsed)
         base.say("e2e_moving: COLLISION with the moving obstacle after %.1f simulated s, reported "
                  "on /sacnav_sim/collision and in the log (closest gap %.3f m)" % (elapsed, gap))
         return
@@ -182,6 +199,12 @@ def main():
     ap.add_argument("--planner-node", required=True, help="sacnav_planner executable")
     ap.add_argument("--scenario", default=os.path.join(HERE, "crossing.yaml"))
     ap.add_argument("--planner", default="dwa", help="classical planner (dwa or apf)")
+    ap.add_argument("--policy", help="a trained policy file instead of the classical planner")
+    ap.add_argument("--config", help="the policy's node config YAML (e.g. ros/config/generalist.yaml)")
+    ap.add_argument("--param", action="append", default=[],
+                    help="KEY=VALUE node parameter after the config, e.g. shield/mover_horizon=1.5")
+    ap.add_argument("--require-goal", action="store_true",
+                    help="a correctly reported collision fails the test too")
     ap.add_argument("--out", required=True, help="folder for logs and e2e_moving.json")
     ap.add_argument("--goal-time-limit", type=float, default=60.0, help="simulated seconds")
     ap.add_argument("--time-scale", type=float, default=2.0, help="simulated s per wall s")
@@ -207,7 +230,8 @@ def main():
     signal.signal(signal.SIGALRM, on_alarm)
     signal.alarm(int(args.deadline))
     procs = base.Processes(env, args.out)
-    outcome = {"scenario": args.scenario, "planner": args.planner}
+    outcome = {"scenario": args.scenario, "planner": args.policy or args.planner,
+               "config": args.config, "params": args.param}
     result = 1
     try:
         run(args, port, procs, outcome)
