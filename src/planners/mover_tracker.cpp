@@ -90,8 +90,8 @@ void MoverTracker::start(Track& t, const Detection& d) const {
   t.age = 1;
 }
 
-void MoverTracker::predict(Track& t) const {
-  const double dt = dt_, q = config_.accel_noise * config_.accel_noise;
+void MoverTracker::predict(Track& t, double dt) const {
+  const double q = config_.accel_noise * config_.accel_noise;
   t.x += t.vx * dt;
   t.y += t.vy * dt;
   const double p00 = t.p00 + 2.0 * dt * t.p01 + dt * dt * t.p11 + q * dt * dt * dt * dt / 4.0;
@@ -247,7 +247,8 @@ void MoverTracker::detect(const double* ranges) {
   }
 }
 
-void MoverTracker::update(const double* ranges, int count, const Pose2& motion) {
+void MoverTracker::update(const double* ranges, int count, const Pose2& motion, double elapsed) {
+  const double dt = elapsed > 0.0 ? elapsed : dt_;
   SACNAV_DEMAND(count == static_cast<int>(cos_.size()));
   if (first_) {
     first_ = false;
@@ -256,7 +257,7 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion) 
     pose_ = {pose_.x + c * motion.x - s * motion.y, pose_.y + s * motion.x + c * motion.y,
              std::remainder(pose_.yaw + motion.yaw, 2.0 * kPi)};
   }
-  for (int i = 0; i < tracks_used_; ++i) predict(tracks_[i]);
+  for (int i = 0; i < tracks_used_; ++i) predict(tracks_[i], dt);
   detect(ranges);
   // Nearest pairs first: repeatedly the closest (track prediction, detection) within the gate.
   const int tracks = tracks_used_;

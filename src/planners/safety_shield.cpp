@@ -110,6 +110,13 @@ double SafetyShield::arc_clearance(double omega, double v) const {
   return std::sqrt(nearest);
 }
 
+void SafetyShield::set_scan_motion(bool fresh, const Pose2& motion, double elapsed) {
+  scan_motion_set_ = true;
+  scan_fresh_ = fresh;
+  scan_motion_ = motion;
+  scan_elapsed_ = elapsed;
+}
+
 void SafetyShield::reset() {
   held_ = 0;
   recovering_ = 0;
@@ -123,14 +130,22 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
                      " range readings, got " + std::to_string(obs.ranges.size()));
   }
   if (config_.mover_horizon > 0.0) {
-    // The robot's motion since the last scan: the arc of the command sent then.
-    Pose2 motion{sent_.v * dt_, 0.0, sent_.omega * dt_};
-    if (std::abs(motion.yaw) > 1e-9) {
-      const double r = sent_.v / sent_.omega;
-      motion.x = r * std::sin(motion.yaw);
-      motion.y = r * (1.0 - std::cos(motion.yaw));
+    if (scan_motion_set_) {
+      if (scan_fresh_) {
+        tracker_.update(obs.ranges.data(), static_cast<int>(obs.ranges.size()), scan_motion_,
+                        scan_elapsed_);
+      }
+    } else {
+      // The robot's motion since the last scan: the arc of the command sent then.
+      Pose2 motion{sent_.v * dt_, 0.0, sent_.omega * dt_};
+      if (std::abs(motion.yaw) > 1e-9) {
+        const double r = sent_.v / sent_.omega;
+        motion.x = r * std::sin(motion.yaw);
+        motion.y = r * (1.0 - std::cos(motion.yaw));
+      }
+      tracker_.update(obs.ranges.data(), static_cast<int>(obs.ranges.size()), motion);
     }
-    tracker_.update(obs.ranges.data(), static_cast<int>(obs.ranges.size()), motion);
+    scan_motion_set_ = false;
   }
   sent_ = filter_command(obs, command, current_v);
   return sent_;

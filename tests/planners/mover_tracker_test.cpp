@@ -227,3 +227,44 @@ TEST(MoverTracker, ConfigErrorsNameTheKey) {
 
 }  // namespace
 }  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+TEST(SafetyShield, ScanMotionFromOdometryMatchesTheSentCommandsAndSkipsRepeatedScans) {
+  // The ROS node tells the shield the odometry motion between scans and when a scan repeats;
+  // with exact odometry that must give the tracks of the default (the sent command over dt), and
+  // a repeated scan marked not fresh must change nothing.
+  const auto s = scene(
+      "[{circle: {x: 1.5, y: 1.0, radius: 0.15}, motion: {type: linear, velocity: [0.0, -0.4]}}]");
+  SafetyShieldConfig c;
+  c.enabled = true;
+  c.mover_horizon = 1.5;
+  SafetyShield a(s->robot, s->lidar, 0.1, c), b(s->robot, s->lidar, 0.1, c);
+  Observation obs;
+  obs.ranges.resize(static_cast<std::size_t>(s->lidar.beams));
+  obs.goal_distance = 3.0;
+  Rng rng(1);
+  Pose2 pose{0.0, 0.0, 0.0};
+  Action sent{};
+  for (int k = 0; k < 10; ++k) {
+    scan(*s, pose, k * 0.1, obs.ranges.data(), rng);
+    const Action command{0.0, 0.2};  // slow enough that the shield never needs to change it
+    const Action sa = a.filter(obs, command);
+    b.set_scan_motion(true, {sent.v * 0.1, 0.0, 0.0}, 0.1);
+    const Action sb = b.filter(obs, command);
+    b.set_scan_motion(false);  // the same scan again, as between two laser messages
+    const Action sb2 = b.filter(obs, command);
+    EXPECT_EQ(sa.v, sb.v);
+    EXPECT_EQ(sb.v, sb2.v);
+    sent = sa;
+    pose.x += sent.v * 0.1;
+  }
+  ASSERT_EQ(a.movers().size(), 1u);
+  ASSERT_EQ(b.movers().size(), 1u);
+  EXPECT_NEAR(a.movers()[0].x, b.movers()[0].x, 1e-9);
+  EXPECT_NEAR(a.movers()[0].vy, b.movers()[0].vy, 1e-9);
+}
+
+}  // namespace
+}  // namespace sacnav

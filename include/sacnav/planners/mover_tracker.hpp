@@ -89,7 +89,8 @@ class MoverTracker {
   /// One scan. `motion`: the robot's pose now in the frame of the previous scan (from odometry or
   /// the executed command); ignored on the first scan after reset(). `ranges` has the lidar's
   /// beam count (NaN or >= range_max: no hit). The moving tracks are then in moving().
-  void update(const double* ranges, int count, const Pose2& motion);
+  /// `elapsed`: seconds since the previous scan (0: the construction's dt).
+  void update(const double* ranges, int count, const Pose2& motion, double elapsed = 0.0);
   /// Tracks that count as moving, robot frame of the last scan.
   const std::vector<MovingTrack>& moving() const { return moving_; }
   /// Every live track (moving or not), for tests and diagnostics.
@@ -109,7 +110,7 @@ class MoverTracker {
     double vx{0.0}, vy{0.0}, radius{0.0};
   };
   void start(Track& t, const Detection& d) const;
-  void predict(Track& t) const;
+  void predict(Track& t, double dt) const;
   void correct(Track& t, const Detection& d) const;
   void detect(const double* ranges);
   /// Marks the hit points that lie in space the scan of free_lag scans ago saw through.

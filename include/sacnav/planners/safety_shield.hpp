@@ -88,6 +88,12 @@ class SafetyShield {
   /// Throws InputError when the reading count differs from the lidar's. No allocation.
   /// With recovery_after > 0 it also keeps the count of held steps and may send a recovery.
   Action filter(const Observation& obs, Action command, double current_v = 0.0);
+  /// For deployments with odometry and timed scans (the ROS node), before filter(): the robot's
+  /// pose at this scan in the frame of the previous scan and the seconds between the two
+  /// (`fresh`), or that the scan is the one the tracker already has (not fresh: no update). Without
+  /// it filter() takes every observation as a new scan one period after the last, the robot having
+  /// driven the command sent then (exact in the simulator).
+  void set_scan_motion(bool fresh, const Pose2& motion = {}, double elapsed = 0.0);
   /// Forgets held steps and any recovery under way (a new episode or goal).
   void reset();
   /// Steps since construction at which filter() changed the command (recovery steps included).
@@ -131,7 +137,11 @@ class SafetyShield {
   int held_{0};        ///< consecutive steps at which the sent v was below v_max / 10
   int recovering_{0};  ///< steps of the recovery under way still to send
   MoverTracker tracker_;
-  Action sent_{};  ///< the last command sent (the robot's motion until the next scan)
+  Action sent_{};                ///< the last command sent (the robot's motion until the next scan)
+  bool scan_motion_set_{false};  ///< set_scan_motion() before this filter()
+  bool scan_fresh_{true};
+  Pose2 scan_motion_{};
+  double scan_elapsed_{0.0};
 };
 
 /// A policy with the shield after it: act() returns the shielded command and tells the inner

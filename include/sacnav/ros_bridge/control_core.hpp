@@ -91,6 +91,11 @@ class ControlCore {
   Pose2 pose_;
   Vec2 goal_;
   double scan_time_{0.0};
+  Pose2 scan_pose_;           // odometry pose when the last scan arrived
+  bool scan_new_{false};      // a scan the shield's tracker has not had yet
+  bool tracked_scan_{false};  // the tracker has had a scan since the goal was set
+  Pose2 tracked_pose_;        // ... at this pose
+  double tracked_time_{0.0};  // ... and time
   double odom_time_{0.0};
   bool has_scan_{false};
   bool has_odom_{false};
