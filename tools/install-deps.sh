@@ -26,6 +26,9 @@ packages=(
 if [ "$want_torch" = 1 ]; then
   # libopenblas-dev must be named: without it torch falls back to the reference BLAS (35x slower).
   packages+=(libtorch-dev libopenblas-dev python3-torch)
+  # OpenBLAS's OpenMP build beside it, for the test that the two-thread update keeps its bits there
+  # (tests/rl/learner.cmake); Debian keeps the pthreads build the default (priority 100 > 95).
+  packages+=(libopenblas0-openmp)
   # Experiment grids as Slurm job arrays (sacnav experiment --slurm); the test starts its own
   # single-node cluster with these daemons.
   packages+=(slurm-wlm munge)

@@ -13,6 +13,7 @@
 #include "rl/agents/sac_agent_testing.hpp"
 #include "rl/nn/pair_runner.hpp"
 #include "sacnav/rl/mlp_policy.hpp"
+#include "sacnav/rl/nn/learner_threads.hpp"
 #include "sacnav/rl/replay/prioritized_replay.hpp"
 
 // Heap allocations of this test program, counted while g_count_allocations is set: malloc and
@@ -643,6 +644,15 @@ TEST(SacAgent, CpuUpdateAllocatesNothing) {
 // on the same rows, element-wise work unchanged, the second critic's dL_pi/da added after the
 // join as sgemm's beta = 1 adds it. Plain and layer-norm critics, target Q on the batch, a
 // separate actor batch, and the generalist's sizes (113 inputs, 2 x 256, batch 128).
+// sac_agent_openmp_blas (tests/rl/learner.cmake) runs the two-thread tests again on Debian's OpenMP
+// build of OpenBLAS and sets SACNAV_EXPECT_BLAS=openblas-openmp: this test then checks that the
+// library really is the one loaded (the run would otherwise prove nothing).
+TEST(LearnerThreads, RunsOnTheBlasTheEnvironmentNames) {
+  const char* expected = std::getenv("SACNAV_EXPECT_BLAS");
+  if (expected == nullptr) return;
+  EXPECT_EQ(learner_threading().rfind(expected, 0), 0u) << learner_threading();
+}
+
 TEST(SacAgent, TwoThreadUpdateGivesTheBitsOfOneThread) {
   struct Case {
     int obs, batch;

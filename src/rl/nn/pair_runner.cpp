@@ -6,6 +6,9 @@
 #include <immintrin.h>
 #endif
 
+extern "C" void openblas_set_num_threads(int threads) __attribute__((weak));
+extern "C" int openblas_get_parallel() __attribute__((weak));
+
 namespace sacnav::nn {
 namespace {
 
@@ -71,6 +74,15 @@ void PairRunner::join() {
 void PairRunner::loop() {
   // The learner's updates run in inference mode (no autograd); LibTorch keeps it per thread.
   c10::InferenceMode inference;
+  // Single-threaded products on this thread too. OpenBLAS built with OpenMP takes its thread
+  // count from the calling thread's OpenMP setting, which a new thread does not inherit: without
+  // this its products ran on 2 threads here and the update lost its bit-identity with 1 thread
+  // (measured with Debian's libopenblas0-openmp, docs/BENCHMARKS.md). With pthreads OpenBLAS the
+  // count is global and already 1 in pair mode.
+  if (openblas_get_parallel != nullptr && openblas_get_parallel() == 2 &&
+      openblas_set_num_threads != nullptr) {
+    openblas_set_num_threads(1);
+  }
   std::int64_t seen = 0;
   for (;;) {
     bool ready = false;
