@@ -1,3 +1,5 @@
-# Evaluation and classical planners: planner decision time, shortest-path queries.
+# Evaluation and classical planners: planner decision time, shortest-path queries; the safety
+# shield's time per step with and without its moving-obstacle check.
 target_sources(sacnav_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/eval_bench.cpp
-                                    ${CMAKE_CURRENT_SOURCE_DIR}/distance_field_bench.cpp)
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/distance_field_bench.cpp
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/shield_bench.cpp)

@@ -111,28 +111,34 @@ TEST(Experiment, InterruptedGridResumesToTheRowsOfAnUninterruptedOne) {
   ASSERT_EQ(uninterrupted.code, 0) << uninterrupted.out << uninterrupted.err;
   ASSERT_EQ(count_lines(reference + run + "/episodes.csv"), 41);
 
-  const std::string root = unique_root("resume");
-  const std::string episodes = root + run + "/episodes.csv";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string out = ::testing::TempDir() + "/resume_first.log";
-    if (std::freopen(out.c_str(), "w", stdout) == nullptr) std::_Exit(126);
-    ::dup2(1, 2);
-    ::execl(SACNAV_EXE, SACNAV_EXE, "experiment", config.c_str(), "--out", root.c_str(), nullptr);
-    std::_Exit(127);
+  // Interrupt once a few episodes are written (40 episodes take several times longer). On a
+  // loaded machine the watcher can be starved until the run is over (seen once in CI,
+  // 2026-12-24): then the attempt proves nothing and is repeated, at most 3 times.
+  std::string root, episodes;
+  int status = 0, rows_at_stop = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    root = unique_root("resume" + std::to_string(attempt));
+    episodes = root + run + "/episodes.csv";
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const std::string out = ::testing::TempDir() + "/resume_first.log";
+      if (std::freopen(out.c_str(), "w", stdout) == nullptr) std::_Exit(126);
+      ::dup2(1, 2);
+      ::execl(SACNAV_EXE, SACNAV_EXE, "experiment", config.c_str(), "--out", root.c_str(), nullptr);
+      std::_Exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (count_lines(episodes) < 4 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ::kill(pid, SIGINT);
+    ::waitpid(pid, &status, 0);
+    rows_at_stop = count_lines(episodes) - 1;
+    if (rows_at_stop < 40) break;
   }
-  // Interrupt once a few episodes are written (40 episodes take several times longer).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (count_lines(episodes) < 4 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  const int rows_at_stop = count_lines(episodes) - 1;
   ASSERT_GE(rows_at_stop, 3);
-  ASSERT_LT(rows_at_stop, 40) << "the run finished before it could be interrupted";
+  ASSERT_LT(rows_at_stop, 40) << "the run finished before it could be interrupted, 3 times";
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130) << status;
   EXPECT_TRUE(exists(root + run + "/checkpoint/state.bin"));
   EXPECT_FALSE(exists(root + run + "/eval.json"));
