@@ -63,7 +63,7 @@ MoverTracker::MoverTracker(const LidarConfig& lidar, double dt, MoverTrackerConf
   angle_min_ = angles.front();
   spacing_ = spacing;
   moved_.resize(angles.size());
-  past_.resize(angles.size() * (config_.free_lag + 1));
+  past_.resize(angles.size() * config_.free_lag);
   px_.resize(angles.size());
   py_.resize(angles.size());
   detections_.reserve(angles.size());
@@ -120,8 +120,7 @@ void MoverTracker::mark_moved() {
   const int n = static_cast<int>(cos_.size());
   std::fill(moved_.begin(), moved_.end(), 0);
   if (config_.free_lag == 0 || past_size_ < config_.free_lag) return;
-  const int cap = config_.free_lag + 1;
-  const int then = ((past_head_ - config_.free_lag + 1) % cap + cap) % cap;  // free_lag scans ago
+  const int then = (past_head_ + 1) % config_.free_lag;  // the oldest kept: free_lag scans ago
   const double* old = past_.data() + static_cast<std::size_t>(then) * n;
   const Pose2& a = past_pose_[then];
   // Now's robot frame -> odometry frame -> the older scan's frame.
@@ -311,11 +310,10 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion, 
 
   // This scan for later free-space tests.
   if (config_.free_lag > 0) {
-    const int cap = config_.free_lag + 1;
-    past_head_ = (past_head_ + 1) % cap;
+    past_head_ = (past_head_ + 1) % config_.free_lag;
     std::copy(ranges, ranges + count, past_.begin() + static_cast<std::size_t>(past_head_) * count);
     past_pose_[past_head_] = pose_;
-    past_size_ = std::min(past_size_ + 1, cap);
+    past_size_ = std::min(past_size_ + 1, config_.free_lag);
   }
   // The moving ones, in the robot frame.
   moving_.clear();

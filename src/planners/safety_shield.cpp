@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "planners/beams.hpp"
 #include "sacnav/core/error.hpp"
@@ -137,13 +138,8 @@ Action SafetyShield::filter(const Observation& obs, Action command, double curre
       }
     } else {
       // The robot's motion since the last scan: the arc of the command sent then.
-      Pose2 motion{sent_.v * dt_, 0.0, sent_.omega * dt_};
-      if (std::abs(motion.yaw) > 1e-9) {
-        const double r = sent_.v / sent_.omega;
-        motion.x = r * std::sin(motion.yaw);
-        motion.y = r * (1.0 - std::cos(motion.yaw));
-      }
-      tracker_.update(obs.ranges.data(), static_cast<int>(obs.ranges.size()), motion);
+      tracker_.update(obs.ranges.data(), static_cast<int>(obs.ranges.size()),
+                      integrate_arc(Pose2{}, sent_.v, sent_.omega, dt_));
     }
     scan_motion_set_ = false;
   }
@@ -195,6 +191,16 @@ Action SafetyShield::recovery_command(const Observation& obs) {
   return {omega, v};
 }
 
+std::pair<double, double> SafetyShield::steer_candidate(int j, int samples,
+                                                        double command_omega) const {
+  const double omega_range = robot_.omega_max - robot_.omega_min;
+  const double omega =
+      j < 0 ? command_omega
+            : robot_.omega_min + (samples == 1 ? 0.5 : j / (samples - 1.0)) * omega_range;
+  const double turn = omega_range > 0.0 ? (omega - command_omega) / omega_range : 0.0;
+  return {omega, config_.steer_weight * turn * turn};
+}
+
 Action SafetyShield::limit(const Observation& obs, Action command, double current_v) {
   hits_ = 0;
   const bool movers = !tracker_.moving().empty();
@@ -229,17 +235,10 @@ Action SafetyShield::limit(const Observation& obs, Action command, double curren
   // Candidates: speeds from the command's down to the floor, at the command's omega and, with
   // steer_samples, at evenly spaced turn rates; the cheapest safe one wins (ties: the first).
   const int n = config_.speed_samples;
-  const double omega_range = robot_.omega_max - robot_.omega_min;
   Action best{command.omega, std::min(floor_v, command.v)};
   double best_cost = std::numeric_limits<double>::infinity();
   for (int j = -1; j < config_.steer_samples; ++j) {
-    const double omega =
-        j < 0 ? command.omega
-              : robot_.omega_min +
-                    (config_.steer_samples == 1 ? 0.5 : j / (config_.steer_samples - 1.0)) *
-                        omega_range;
-    const double turn = omega_range > 0.0 ? (omega - command.omega) / omega_range : 0.0;
-    const double turn_cost = config_.steer_weight * turn * turn;
+    const auto [omega, turn_cost] = steer_candidate(j, config_.steer_samples, command.omega);
     if (turn_cost >= best_cost) continue;
     for (int k = 0; k <= n; ++k) {
       const double v = std::max(command.v * (n - k) / n, std::min(floor_v, command.v));
@@ -265,16 +264,11 @@ Action SafetyShield::dodge(Action command, double floor_v, double ceiling_v) {
   // Every candidate: the command's omega and the steering samples, speeds floor..ceiling.
   const int n = config_.speed_samples;
   const int steer = std::max(config_.steer_samples, 1);
-  const double omega_range = robot_.omega_max - robot_.omega_min;
   Action best{command.omega, floor_v};
   double best_time = -1.0, best_clear = -std::numeric_limits<double>::infinity();
   double best_cost = std::numeric_limits<double>::infinity();
   for (int j = -1; j < steer; ++j) {
-    const double omega =
-        j < 0 ? command.omega
-              : robot_.omega_min + (steer == 1 ? 0.5 : j / (steer - 1.0)) * omega_range;
-    const double turn = omega_range > 0.0 ? (omega - command.omega) / omega_range : 0.0;
-    const double turn_cost = config_.steer_weight * turn * turn;
+    const auto [omega, turn_cost] = steer_candidate(j, steer, command.omega);
     for (int k = -1; k <= n; ++k) {
       const double v = k < 0 ? std::clamp(command.v, floor_v, ceiling_v)
                              : floor_v + (ceiling_v - floor_v) * k / n;

@@ -98,7 +98,6 @@ void ControlCore::set_goal(Vec2 goal) {
   goal_reached_ = false;
   policy_.reset();
   shield_.reset();
-  tracked_scan_ = false;
 }
 
 void ControlCore::clear_goal() {
@@ -201,23 +200,19 @@ ControlOutput ControlCore::tick(double now) {
   }
   // The shield reads the sectors the policy reads (each the minimum of its beams).
   if (config_.shield.enabled) {
-    // The mover tracker sees each scan once, with the odometry motion and time since the last.
-    if (!scan_new_) {
-      shield_.set_scan_motion(false);
-    } else if (!tracked_scan_) {
-      shield_.set_scan_motion(true);
-    } else {
+    // The mover tracker sees each scan once, with the odometry motion and time since the last
+    // (its first scan after a reset, at a new goal, ignores both: it has no tracks yet).
+    if (scan_new_) {
       const double c = std::cos(tracked_pose_.yaw), s = std::sin(tracked_pose_.yaw);
       const double dx = scan_pose_.x - tracked_pose_.x, dy = scan_pose_.y - tracked_pose_.y;
       shield_.set_scan_motion(
           true, {c * dx + s * dy, -s * dx + c * dy, wrap_angle(scan_pose_.yaw - tracked_pose_.yaw)},
           std::max(1e-3, scan_time_ - tracked_time_));
-    }
-    if (scan_new_) {
-      tracked_scan_ = true;
       tracked_pose_ = scan_pose_;
       tracked_time_ = scan_time_;
       scan_new_ = false;
+    } else {
+      shield_.set_scan_motion(false);
     }
     const long before = shield_.interventions();
     out.command = shield_.filter(observation_, out.command, previous_.v);

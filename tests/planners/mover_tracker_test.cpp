@@ -35,17 +35,12 @@ std::vector<std::vector<MovingTrack>> drive(const Scenario& s, MoverTracker& tra
   Rng rng(1);
   Pose2 pose = start;
   const double dt = 0.1;
-  Pose2 motion{v * dt, 0.0, omega * dt};
-  if (std::abs(omega) > 0.0)
-    motion = {v / omega * std::sin(omega * dt), v / omega * (1.0 - std::cos(omega * dt)),
-              omega * dt};
+  const Pose2 motion = integrate_arc(Pose2{}, v, omega, dt);  // in the frame of the last scan
   for (int k = 0; k < scans; ++k) {
     scan(s, pose, k * dt, ranges.data(), rng);
     tracker.update(ranges.data(), s.lidar.beams, motion);
     out.push_back(tracker.moving());
-    const double c = std::cos(pose.yaw), si = std::sin(pose.yaw);
-    pose = {pose.x + c * motion.x - si * motion.y, pose.y + si * motion.x + c * motion.y,
-            pose.yaw + motion.yaw};
+    pose = integrate_arc(pose, v, omega, dt);
   }
   return out;
 }

@@ -124,8 +124,8 @@ class MoverTracker {
   std::vector<double> cos_, sin_;
   std::vector<double> px_, py_;  ///< robot-frame hit points of the scan (NaN: no hit)
   std::vector<char> moved_;      ///< per beam: its point lies where the older scan saw through
-  std::vector<double> past_;     ///< (free_lag + 1) scans of ranges, ring buffer
-  std::array<Pose2, kMaxLag + 1> past_pose_{};  ///< their poses, odometry frame
+  std::vector<double> past_;     ///< the last free_lag scans of ranges, ring buffer
+  std::array<Pose2, kMaxLag> past_pose_{};  ///< their poses, odometry frame
   int past_head_{0}, past_size_{0};
   double angle_min_{0.0}, spacing_{0.0};
   std::vector<Detection> detections_;

@@ -30,6 +30,7 @@
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sacnav/env/policy.hpp"
@@ -112,6 +113,9 @@ class SafetyShield {
   /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
   /// started now, held for the horizon, then braking at the acceleration limit (if any).
   double arc_clearance(double omega, double v) const;
+  /// Candidate `j` of a search over `samples` evenly spaced turn rates (j = -1: the command's
+  /// own) and its cost term steer_weight * (change / omega range)^2.
+  std::pair<double, double> steer_candidate(int j, int samples, double command_omega) const;
   /// filter() after the tracker's update: recovery, then limit().
   Action filter_command(const Observation& obs, Action command, double current_v);
   /// The shield proper: `command` or the nearest safe command.

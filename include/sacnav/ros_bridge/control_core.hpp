@@ -93,8 +93,7 @@ class ControlCore {
   double scan_time_{0.0};
   Pose2 scan_pose_;           // odometry pose when the last scan arrived
   bool scan_new_{false};      // a scan the shield's tracker has not had yet
-  bool tracked_scan_{false};  // the tracker has had a scan since the goal was set
-  Pose2 tracked_pose_;        // ... at this pose
+  Pose2 tracked_pose_;        // the last scan the tracker had: its odometry pose
   double tracked_time_{0.0};  // ... and time
   double odom_time_{0.0};
   bool has_scan_{false};
