@@ -192,6 +192,17 @@ if(SACNAV_BUILD_TESTS)
                      --plan-tool $<TARGET_FILE:ros_global_plan>
                      --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_generalist)
     set_tests_properties(ros_e2e_generalist PROPERTIES TIMEOUT 150 LABELS ros RUN_SERIAL TRUE)
+    # The node's own plan on a map of its scans (global_plan explored) from u_shape's fixed start,
+    # where the policy alone stays in the U (60 simulated s by hand, docs/ROS.md): goal reached.
+    add_test(NAME ros_e2e_explored
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/ros/e2e_generalist_test.py
+                     --sim $<TARGET_FILE:sacnav_sim> --planner-node $<TARGET_FILE:sacnav_planner>
+                     --policy ${PROJECT_SOURCE_DIR}/models/generalist.sacnav
+                     --config ${CMAKE_CURRENT_SOURCE_DIR}/config/generalist.yaml
+                     --scenario ${PROJECT_SOURCE_DIR}/scenarios/paper/u_shape.yaml
+                     --modes explored --goal-time-limit 40
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/e2e_explored)
+    set_tests_properties(ros_e2e_explored PROPERTIES TIMEOUT 150 LABELS ros RUN_SERIAL TRUE)
   else()
     message(STATUS "sacnav: ros_e2e_generalist not registered: the planner node has no policy "
                    "loader")

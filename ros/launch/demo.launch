@@ -10,6 +10,7 @@
   <arg name="policy" default=""/>
   <arg name="planner" default=""/>
   <arg name="config" default="" doc="optional YAML with planner parameter overrides, e.g. config/generalist.yaml"/>
+  <arg name="global_plan" default="" doc="topic | explored (empty: the config's, else topic)"/>
   <arg name="time_scale" default="1.0"/>
   <arg name="record" default="false" doc="record the run to sacnav_demo.bag in ROS_HOME"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/sacnav.rviz (needs the rviz package)"/>
@@ -22,9 +23,10 @@
     <arg name="policy" value="$(arg policy)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="config" value="$(arg config)"/>
+    <arg name="global_plan" value="$(arg global_plan)"/>
   </include>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O sacnav_demo.bag /odom /scan /cmd_vel /sacnav/status /sacnav/path /sacnav_sim/collision /tf /tf_static"/>
+        args="-O sacnav_demo.bag /odom /scan /cmd_vel /sacnav/status /sacnav/path /sacnav/explored_plan /sacnav_sim/collision /tf /tf_static"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(dirname)/../rviz/sacnav.rviz"/>
 </launch>

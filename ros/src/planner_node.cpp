@@ -1,7 +1,8 @@
 // sacnav_planner: a trained policy (or a classical planner) as a ROS 1 local planner.
 // Subscribes scan, odom, move_base_simple/goal and (optionally) plan, a nav_msgs/Path from any
-// global planner whose sub-goal the policy follows; publishes cmd_vel on a timer at the control
-// rate, a status line, the travelled path and the sector readings. The decisions (freshness,
+// global planner whose sub-goal the policy follows (or, with global_plan explored, plans on its own
+// map of the scans and publishes that plan); publishes cmd_vel on a timer at the control rate, a
+// status line, the travelled path and the sector readings. The decisions (freshness,
 // goal, NaN, limits) are made by the ROS-free sacnav::ControlCore; this file only moves messages.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -106,7 +107,16 @@ class PlannerNode {
     odom_sub_ = handle.subscribe(config.odom_topic, 1, &PlannerNode::on_odom, this,
                                  ros::TransportHints().tcpNoDelay());
     goal_sub_ = handle.subscribe(config.goal_topic, 1, &PlannerNode::on_goal, this);
-    plan_sub_ = handle.subscribe(config.plan_topic, 1, &PlannerNode::on_plan, this);
+    if (config.global_plan == "explored") {
+      explored_pub_ = handle.advertise<nav_msgs::Path>(config.explored_plan_topic, 1, true);
+      ROS_INFO(
+          "sacnav_planner: global plan 'explored': planning on its own map of the scans "
+          "(%.3g m cells, %.3g m clearance), published on %s; %s is not read",
+          config.explored.cell, config.explored.clearance, config.explored_plan_topic.c_str(),
+          config.plan_topic.c_str());
+    } else {
+      plan_sub_ = handle.subscribe(config.plan_topic, 1, &PlannerNode::on_plan, this);
+    }
     preallocate();
     control_timer_ = handle.createTimer(ros::Duration(1.0 / config.control_rate),
                                         &PlannerNode::on_control, this);
@@ -228,12 +238,20 @@ class PlannerNode {
     }
     // A goal from the goal topic replaces a plan that ends elsewhere: the policy must not keep
     // following the old plan's sub-goal (a global planner re-plans and publishes a new one).
+    // (With the explored plan the core starts a new map and plan itself.)
     const std::vector<Vec2>& plan = core_.plan().points();
-    if (!plan.empty() && std::hypot(plan.back().x - x, plan.back().y - y) > 1e-6) {
+    if (config_.global_plan != "explored" && !plan.empty() &&
+        std::hypot(plan.back().x - x, plan.back().y - y) > 1e-6) {
       core_.set_plan({});
       ROS_INFO("sacnav_planner: the new goal drops the plan");
     }
-    core_.set_goal({x, y});
+    try {
+      core_.set_goal({x, y});
+    } catch (const InputError& e) {
+      ROS_ERROR("sacnav_planner: goal ignored: %s", e.what());
+      return;
+    }
+    published_plans_ = -1;  // the new goal's first explored plan is published
     markers_.markers[1].pose.position.x = x;
     markers_.markers[1].pose.position.y = y;
     ROS_INFO("sacnav_planner: new goal (%.3f, %.3f) in '%s'", x, y, config_.odom_frame.c_str());
@@ -342,6 +360,22 @@ class PlannerNode {
       c.g = r < risk ? 0.0f : 1.0f;
       rays.colors[2 * k] = rays.colors[2 * k + 1] = c;
     }
+    // The explored plan, whenever the core made a new one.
+    if (explored_pub_ && core_.explored_plans() != published_plans_) {
+      published_plans_ = core_.explored_plans();
+      explored_msg_.header.frame_id = config_.odom_frame;
+      explored_msg_.header.stamp = now;
+      explored_msg_.poses.clear();
+      for (const Vec2& q : core_.plan().points()) {
+        explored_msg_.poses.emplace_back();
+        geometry_msgs::PoseStamped& p = explored_msg_.poses.back();
+        p.header = explored_msg_.header;
+        p.pose.position.x = q.x;
+        p.pose.position.y = q.y;
+        p.pose.orientation.w = 1.0;
+      }
+      explored_pub_.publish(explored_msg_);
+    }
     visualization_msgs::Marker& goal = markers_.markers[1];
     goal.header.stamp = now;
     goal.action =
@@ -355,12 +389,14 @@ class PlannerNode {
   ControlCore core_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener listener_;
-  ros::Publisher cmd_pub_, status_pub_, path_pub_, sectors_pub_;
+  ros::Publisher cmd_pub_, status_pub_, path_pub_, sectors_pub_, explored_pub_;
   ros::Subscriber scan_sub_, odom_sub_, goal_sub_, plan_sub_;
   ros::Timer control_timer_, path_timer_;
   geometry_msgs::Twist twist_;
   std_msgs::String status_msg_;
   nav_msgs::Path path_msg_;
+  nav_msgs::Path explored_msg_;  // the explored plan (global_plan explored)
+  int published_plans_{0};
   visualization_msgs::MarkerArray markers_;
   std::string laser_frame_;
   double mounting_yaw_{0.0};

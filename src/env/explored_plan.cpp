@@ -17,6 +17,23 @@ constexpr int kRetryAfter = 10;
 
 }  // namespace
 
+void validate_explored_plan_config(const ExploredPlanConfig& c, const std::string& source,
+                                   const std::string& prefix) {
+  auto bad = [&](const char* key, const char* rule, double value) {
+    throw InputError(source + ": " + prefix + key + " " + rule + ", got " + std::to_string(value));
+  };
+  if (!(c.cell > 0.0 && c.cell <= 1.0)) bad("cell", "must be in (0, 1] m", c.cell);
+  if (!(c.clearance >= 0.0 && c.clearance <= 10.0)) {
+    bad("clearance", "must be in [0, 10] m", c.clearance);
+  }
+  if (!(c.narrow >= 0.0 && c.narrow <= c.clearance)) {
+    bad("narrow", "must be in [0, clearance] m", c.narrow);
+  }
+  if (!(c.free_near >= 0.0 && c.free_near <= 10.0)) {
+    bad("free_near", "must be in [0, 10] m", c.free_near);
+  }
+}
+
 ExploredPlanner::ExploredPlanner(double arena_width, double arena_height, double robot_radius,
                                  ExploredPlanConfig config)
     : width_(arena_width),
@@ -31,13 +48,10 @@ ExploredPlanner::ExploredPlanner(double arena_width, double arena_height, double
     throw InputError("explored plan: the arena must have a positive finite size, got " +
                      std::to_string(arena_width) + " x " + std::to_string(arena_height));
   }
-  if (!(config.cell > 0.0 && config.cell <= 1.0)) {
-    throw InputError("explored plan: cell must be in (0, 1] m, got " + std::to_string(config.cell));
-  }
-  if (!(robot_radius > 0.0 && config.clearance >= 0.0 && config.narrow >= 0.0 &&
-        config.narrow <= config.clearance && config.free_near >= 0.0)) {
-    throw InputError(
-        "explored plan: needs radius > 0 and 0 <= narrow <= clearance, free_near >= 0");
+  validate_explored_plan_config(config, "explored plan", "");
+  if (!(robot_radius > 0.0 && std::isfinite(robot_radius))) {
+    throw InputError("explored plan: the robot radius must be positive, got " +
+                     std::to_string(robot_radius));
   }
   columns_ = static_cast<int>(std::floor(arena_width / cell_)) + 1;
   rows_ = static_cast<int>(std::floor(arena_height / cell_)) + 1;

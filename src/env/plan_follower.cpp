@@ -22,6 +22,11 @@ void PlanFollower::set_plan(const std::vector<Vec2>& points) {
   segment_ = 0;
 }
 
+void PlanFollower::reserve(std::size_t points) {
+  points_.reserve(points);
+  cumulative_.reserve(points);
+}
+
 void PlanFollower::clear() {
   points_.clear();
   cumulative_.clear();

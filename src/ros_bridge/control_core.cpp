@@ -56,8 +56,13 @@ ControlCore::ControlCore(const PlannerNodeConfig& config, Policy& policy)
     : config_(config),
       policy_(policy),
       converter_(SectorLayout::from_lidar(config.lidar, config.sector_half_width_deg)),
-      shield_(config.robot, config.lidar, 1.0 / config.control_rate, config.shield) {
+      shield_(config.robot, config.lidar, 1.0 / config.control_rate, config.shield),
+      explored_mode_(config.global_plan == "explored") {
   check_policy_sensor(policy, config.lidar, "planner node");
+  if (config.global_plan != "topic" && !explored_mode_) {
+    throw InputError("planner node: global_plan = '" + config.global_plan +
+                     "': must be topic or explored");
+  }
   const int sectors = converter_.layout().sectors;
   observation_.ranges.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
   scan_buffer_.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
@@ -81,7 +86,23 @@ ScanCheck ControlCore::on_scan(const LaserScanView& scan, double mounting_yaw,
   scan_pose_ = pose_;
   scan_new_ = true;
   has_scan_ = true;
+  if (explored_ready_ && has_odom_) update_explored();
   return check;
+}
+
+void ControlCore::update_explored() {
+  // Hit points in the map's frame: the scan from the odometry pose, shifted by the map origin.
+  const Pose2 local{pose_.x - explored_origin_.x, pose_.y - explored_origin_.y, pose_.yaw};
+  const int hits = scan_hit_points(local, observation_.ranges.data(), sector_cos_.data(),
+                                   sector_sin_.data(), static_cast<int>(observation_.ranges.size()),
+                                   converter_.layout().range_cap, hit_x_.data(), hit_y_.data());
+  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits)) return;
+  if (explored_->plan({local.x, local.y}, explored_path_)) {
+    for (Vec2& p : explored_path_) p = p + explored_origin_;
+    plan_.set_plan(explored_path_);
+  } else {
+    plan_.clear();  // no path on what is known: the policy drives toward the goal itself
+  }
 }
 
 void ControlCore::on_odom(Pose2 pose, double receive_time) {
@@ -93,6 +114,27 @@ void ControlCore::on_odom(Pose2 pose, double receive_time) {
 
 void ControlCore::set_goal(Vec2 goal) {
   SACNAV_DEMAND(std::isfinite(goal.x) && std::isfinite(goal.y));
+  if (explored_mode_) {
+    // A new map for this goal: the box around the robot (or the goal alone before odometry)
+    // and the goal, explored_map_margin beyond it on every side.
+    const Vec2 robot = has_odom_ ? Vec2{pose_.x, pose_.y} : goal;
+    const double m = config_.explored_map_margin;
+    const Vec2 lo{std::min(robot.x, goal.x) - m, std::min(robot.y, goal.y) - m};
+    const Vec2 hi{std::max(robot.x, goal.x) + m, std::max(robot.y, goal.y) + m};
+    const double width = hi.x - lo.x, height = hi.y - lo.y;
+    if (!explored_ || !explored_->made_for(width, height, config_.robot.radius, config_.explored)) {
+      explored_ = std::make_unique<ExploredPlanner>(width, height, config_.robot.radius,
+                                                    config_.explored);  // may throw: unchanged
+    }
+    explored_origin_ = (lo + hi) * 0.5;
+    explored_->reset(goal - explored_origin_);
+    explored_ready_ = true;
+    // Room for any plan of the size a grid path takes in practice (the tick must not allocate).
+    const auto room = static_cast<std::size_t>(4.0 * (width + height) / config_.explored.cell);
+    explored_path_.reserve(room);
+    plan_.reserve(room);
+    plan_.clear();
+  }
   goal_ = goal;
   has_goal_ = true;
   goal_reached_ = false;
@@ -103,10 +145,16 @@ void ControlCore::set_goal(Vec2 goal) {
 void ControlCore::clear_goal() {
   has_goal_ = false;
   goal_reached_ = false;
+  explored_ready_ = false;
   plan_.clear();
 }
 
 void ControlCore::set_plan(const std::vector<Vec2>& points) {
+  if (explored_mode_) {
+    throw InputError(
+        "plan: global_plan is explored (the node plans on its own map); set "
+        "global_plan: topic to follow a plan topic");
+  }
   if (points.empty()) {
     plan_.clear();
     return;

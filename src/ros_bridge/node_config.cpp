@@ -62,6 +62,14 @@ void validate_planner_node_config(const PlannerNodeConfig& c, const std::string&
     reject(source, "plan_sight_margin", std::to_string(c.plan_sight_margin),
            "must be at most 1 m (negative: off)");
   }
+  if (c.global_plan != "topic" && c.global_plan != "explored") {
+    reject(source, "global_plan", "'" + c.global_plan + "'", "must be topic or explored");
+  }
+  if (!(c.explored_map_margin > 0.0 && c.explored_map_margin <= 1000.0)) {
+    reject(source, "explored_map_margin", number(c.explored_map_margin), "must be in (0, 1000] m");
+  }
+  require_topic(source, "explored_plan_topic", c.explored_plan_topic);
+  validate_explored_plan_config(c.explored, source, "explored/");
   if (c.path_max_poses < 2) {
     reject(source, "path_max_poses", std::to_string(c.path_max_poses), "must be at least 2");
   }

@@ -122,6 +122,29 @@ TEST(ExploredPlanner, RefusesBadSizes) {
   narrow_over_clearance.narrow = 0.2;
   EXPECT_THROW(ExploredPlanner(4.0, 4.0, 0.1, narrow_over_clearance), InputError);
   EXPECT_THROW(ExploredPlanner(1e6, 1e6, 0.1), InputError);  // over the node limit
+  EXPECT_THROW(ExploredPlanner(4.0, 4.0, 0.0), InputError);
+}
+
+TEST(ExploredPlanner, ValidationNamesTheKeyAndTheValue) {
+  const auto message = [](ExploredPlanConfig c) {
+    try {
+      validate_explored_plan_config(c, "node.yaml", "explored/");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({}), "accepted");
+  ExploredPlanConfig c;
+  c.cell = 2.0;
+  EXPECT_NE(message(c).find("node.yaml: explored/cell must be in (0, 1] m, got 2"),
+            std::string::npos);
+  c = {};
+  c.clearance = -0.1;
+  EXPECT_NE(message(c).find("explored/clearance"), std::string::npos);
+  c = {};
+  c.free_near = std::nan("");
+  EXPECT_NE(message(c).find("explored/free_near"), std::string::npos);
 }
 
 // NavEnv with an explored plan: from u_shape's fixed start the first plan is straight into the U;

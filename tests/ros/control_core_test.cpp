@@ -434,3 +434,127 @@ TEST(ControlCorePlan, LineOfSightSubgoalStaysWhereTheScanShowsAClearLine) {
 
 }  // namespace
 }  // namespace sacnav
+
+namespace sacnav {
+namespace {
+
+/// The node's explored plan: a 0.2 m thick wall 1 m ahead, 1.2 m wide, between the robot at the
+/// origin and the goal 3 m ahead, seen by a 360-beam scan (108 rays as for the generalist).
+struct WallAhead {
+  std::vector<float> ranges = std::vector<float>(360, std::numeric_limits<float>::infinity());
+  WallAhead() {
+    for (int i = 0; i < 360; ++i) {
+      const double a = -kPi + i * 2.0 * kPi / 360.0;
+      if (std::cos(a) > 0.0 && std::abs(std::tan(a)) <= 0.6) {
+        ranges[static_cast<std::size_t>(i)] = static_cast<float>(1.0 / std::cos(a));
+      }
+    }
+  }
+};
+
+PlannerNodeConfig explored_config() {
+  PlannerNodeConfig config;
+  config.global_plan = "explored";
+  config.lidar.beams = 108;
+  config.lidar.angle_min_deg = -180.0;
+  config.lidar.angle_max_deg = -180.0 + 107 * 360.0 / 108;
+  return config;
+}
+
+TEST(ControlCoreExplored, PlansAroundWhatTheScanShowsAndReplansOnlyWhenBlocked) {
+  const PlannerNodeConfig config = explored_config();
+  RecordingPolicy policy;
+  ControlCore core(config, policy);
+  const WallAhead wall;
+  const LaserScanView scan = full_circle_scan(wall.ranges);
+  core.on_odom({0.0, 0.0, 0.0}, 0.0);
+  core.set_goal({3.0, 0.0});
+  EXPECT_FALSE(core.plan().active());  // nothing seen yet
+  ASSERT_EQ(core.on_scan(scan, 0.0, 0.0), ScanCheck::kOk);
+  ASSERT_TRUE(core.plan().active());
+  EXPECT_EQ(core.explored_plans(), 1);
+  // The plan goes around the wall's end (|y| > 0.6 m + radius) and ends at the goal.
+  double widest = 0.0;
+  for (const Vec2& p : core.plan().points()) {
+    if (p.x > 0.8 && p.x < 1.2) widest = std::max(widest, std::abs(p.y));
+  }
+  EXPECT_GT(widest, 0.6 + config.robot.radius);
+  EXPECT_NEAR(core.plan().points().back().x, 3.0, 1e-9);
+  EXPECT_NEAR(core.plan().points().back().y, 0.0, 1e-9);
+  // The policy sees the sub-goal on it, off to a side; the goal test uses the real goal.
+  const ControlOutput out = core.tick(0.01);
+  EXPECT_EQ(out.state, ControlState::kDriving);
+  EXPECT_GT(std::abs(policy.seen.goal_angle), 0.3);
+  EXPECT_NEAR(out.goal_distance, 3.0, 1e-9);
+  // The same scan again shows nothing new: no new plan.
+  ASSERT_EQ(core.on_scan(scan, 0.0, 0.1), ScanCheck::kOk);
+  EXPECT_EQ(core.explored_plans(), 1);
+  // The node plans itself: a plan from a topic is refused and changes nothing.
+  EXPECT_THROW(core.set_plan({{0, 0}, {1, 1}}), InputError);
+  EXPECT_NEAR(core.goal().x, 3.0, 1e-9);
+  // A new goal starts a new map: no plan until the next scan.
+  core.set_goal({0.0, 3.0});
+  EXPECT_FALSE(core.plan().active());
+  EXPECT_EQ(core.explored_plans(), 0);
+  ASSERT_EQ(core.on_scan(scan, 0.0, 0.2), ScanCheck::kOk);
+  EXPECT_EQ(core.explored_plans(), 1);
+  EXPECT_NEAR(core.plan().points().back().y, 3.0, 1e-9);
+}
+
+TEST(ControlCoreExplored, ANewlySeenObstacleOnThePlanMakesANewPlan) {
+  RecordingPolicy policy;
+  ControlCore core(explored_config(), policy);
+  const std::vector<float> open(360, std::numeric_limits<float>::infinity());
+  core.on_odom({0.0, 0.0, 0.0}, 0.0);
+  core.set_goal({3.0, 0.0});
+  ASSERT_EQ(core.on_scan(full_circle_scan(open), 0.0, 0.0), ScanCheck::kOk);
+  ASSERT_EQ(core.explored_plans(), 1);  // straight: nothing seen
+  double widest = 0.0;
+  for (const Vec2& p : core.plan().points()) widest = std::max(widest, std::abs(p.y));
+  EXPECT_LT(widest, 0.05);
+  const WallAhead wall;
+  ASSERT_EQ(core.on_scan(full_circle_scan(wall.ranges), 0.0, 0.1), ScanCheck::kOk);
+  EXPECT_EQ(core.explored_plans(), 2);
+  widest = 0.0;
+  for (const Vec2& p : core.plan().points()) widest = std::max(widest, std::abs(p.y));
+  EXPECT_GT(widest, 0.6);
+}
+
+TEST(ControlCoreExplored, BadSettingsAndGoalsAreRefusedNamingTheParameter) {
+  const auto message = [](void (*edit)(PlannerNodeConfig&)) {
+    PlannerNodeConfig c = explored_config();
+    c.policy = "p.sacnav";
+    edit(c);
+    try {
+      validate_planner_node_config(c, "node.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message([](PlannerNodeConfig& c) { c.global_plan = "map"; }).find("'global_plan'"),
+            std::string::npos);
+  EXPECT_NE(message([](PlannerNodeConfig& c) { c.explored.cell = 0.0; }).find("explored/cell"),
+            std::string::npos);
+  EXPECT_NE(message([](PlannerNodeConfig& c) { c.explored.narrow = 0.5; }).find("explored/narrow"),
+            std::string::npos);
+  EXPECT_NE(message([](PlannerNodeConfig& c) {
+              c.explored_map_margin = -1.0;
+            }).find("'explored_map_margin'"),
+            std::string::npos);
+  EXPECT_EQ(message([](PlannerNodeConfig&) {}), "accepted");
+  // A goal whose map would pass the grid limit is refused; the current goal and plan stay.
+  RecordingPolicy policy;
+  ControlCore core(explored_config(), policy);
+  const WallAhead wall;
+  core.on_odom({0.0, 0.0, 0.0}, 0.0);
+  core.set_goal({3.0, 0.0});
+  ASSERT_EQ(core.on_scan(full_circle_scan(wall.ranges), 0.0, 0.0), ScanCheck::kOk);
+  EXPECT_THROW(core.set_goal({1e5, 0.0}), InputError);
+  EXPECT_NEAR(core.goal().x, 3.0, 1e-9);
+  EXPECT_TRUE(core.plan().active());
+  EXPECT_EQ(core.explored_plans(), 1);
+}
+
+}  // namespace
+}  // namespace sacnav

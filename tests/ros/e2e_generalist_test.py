@@ -14,7 +14,11 @@ master as `rosparam load` would). The test checks:
      published on the planner's plan topic (nav_msgs/Path in map): the goal is reached, no
      collision report; then a goal at the start, on the goal topic, replaces the plan (the robot
      drives toward it);
-and draws both runs from their bags (tools/bag_path_plot.py). A missing policy file fails.
+  4. (--modes explored) from the world's start with `global_plan: explored`, the goal on the goal
+     topic: the node plans on its own map of the scans; the goal is reached, no collision report,
+     and the node published at least one explored plan;
+and draws the runs from their bags (tools/bag_path_plot.py). --modes picks the runs (default
+goal,plan; plan needs --plan-tool). A missing policy file fails.
 Outcome: OUT/e2e_generalist.json. Reuses the process machinery of tests/ros/e2e_test.py.
 Run with Debian's /usr/bin/python3.
 """
@@ -134,11 +138,17 @@ def run(args, port, procs, outcome):
         base.say("e2e_generalist: global plan of %d poses (%s)"
                  % (len(plan_msg.poses), made.stdout.splitlines()[0].lstrip("# ")))
 
-    def drive(label, with_plan):
-        """One run from the world's start: simulator, planner, bag; the goal (or the plan) in
-        map. Returns the run's figures; raises Failure when the goal is not reached in time."""
+    explored_plans = []
+    rospy.Subscriber("/sacnav/explored_plan", Path,
+                     lambda msg: explored_plans.append(len(msg.poses)), queue_size=50)
+
+    def drive(label, with_plan, params=()):
+        """One run from the world's start: simulator, planner (with `params`, _name:=value), bag;
+        the goal (or the plan) in map. Returns the run's figures; raises Failure when the goal is
+        not reached in time."""
         with lock:
             seen["status"], seen["collisions"], seen["odom"] = None, 0, None
+        del explored_plans[:]
         node = "planner_" + label
         # The committed config, as `rosparam load FILE /NODE` (what planner.launch config:= does).
         for key, value in config.items():
@@ -151,10 +161,11 @@ def run(args, port, procs, outcome):
                                            "_time_scale:=%g" % args.time_scale,
                                            "_publish_clock:=true"])
         planner = procs.start(node, [args.planner_node, "__name:=" + node,
-                                     "_policy:=" + args.policy])
+                                     "_policy:=" + args.policy] + list(params))
         recorder = procs.start("rosbag_" + label,
                                ["/usr/lib/rosbag/record", "__name:=record_" + label, "-O", bag,
                                 "/odom", "/cmd_vel", "/sacnav/status", "/sacnav/path", "/plan",
+                                "/sacnav/explored_plan",
                                 "/sacnav_sim/collision", "/tf", "/tf_static", "/clock"])
         base.wait_for(lambda: status().get("state") == "no_goal" or planner.poll() is not None,
                       30.0, "planner status 'no_goal'")
@@ -215,7 +226,8 @@ def run(args, port, procs, outcome):
                 "the new goal drops the plan" not in procs.log_tail(node, 400):
             raise base.Failure("a new goal after the plan: the planner did not drop the plan")
         result = {"state": state, "time_s": round(elapsed, 2), "goal_distance_m": round(distance, 3),
-                  "collision_reports": collisions, "bag": bag}
+                  "collision_reports": collisions, "bag": bag,
+                  "explored_plans": len(explored_plans)}
         # The path from the bag.
         png = os.path.join(args.out, "e2e_generalist_%s.png" % label)
         draw = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "tools", "bag_path_plot.py"),
@@ -234,10 +246,23 @@ def run(args, port, procs, outcome):
             raise base.Failure("%s: robot %.3f m from the goal" % (label, distance))
         if draw.returncode != 0 or not os.path.exists(png):
             raise base.Failure("drawing the path from %s failed: %s" % (bag, draw.stderr[-2000:]))
+        return result
 
-    drive("goal", with_plan=False)
-    if plan_msg is not None:
-        drive("plan", with_plan=True)
+    for mode in args.modes.split(","):
+        if mode == "goal":
+            drive("goal", with_plan=False)
+        elif mode == "plan":
+            if plan_msg is None:
+                raise base.Failure("--modes plan needs --plan-tool")
+            drive("plan", with_plan=True)
+        elif mode == "explored":
+            result = drive("explored", with_plan=False, params=["_global_plan:=explored"])
+            if result["explored_plans"] < 1:
+                raise base.Failure("explored: the planner published no explored plan")
+            base.say("e2e_generalist: explored: %d explored plans published"
+                     % result["explored_plans"])
+        else:
+            raise base.Failure("unknown mode %r in --modes (goal, plan, explored)" % mode)
 
 
 def main():
@@ -249,7 +274,9 @@ def main():
                     help="planner parameters (the lidar block the policy needs)")
     ap.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "test",
                                                        "clutter-901030.yaml"))
-    ap.add_argument("--plan-tool", default="", help="ros_global_plan executable (else no plan run)")
+    ap.add_argument("--plan-tool", default="", help="ros_global_plan executable (for the plan run)")
+    ap.add_argument("--modes", default="goal,plan",
+                    help="runs, comma-separated: goal, plan (needs --plan-tool), explored")
     ap.add_argument("--out", required=True, help="folder for logs, bags, pictures")
     ap.add_argument("--goal-time-limit", type=float, default=40.0, help="simulated seconds")
     ap.add_argument("--time-scale", type=float, default=2.0, help="simulated s per wall s")

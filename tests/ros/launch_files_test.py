@@ -20,6 +20,8 @@ CASES = [
     ("planner.launch", ["policy:=/tmp/policy.sacnav", "config:=%(config)s/generalist.yaml"]),
     ("demo.launch", ["scenario:=/tmp/scene.yaml", "policy:=/tmp/policy.sacnav",
                      "config:=%(config)s/generalist.yaml"]),
+    ("demo.launch", ["scenario:=/tmp/scene.yaml", "policy:=/tmp/policy.sacnav",
+                     "config:=%(config)s/generalist.yaml", "global_plan:=explored"]),
 ]
 
 

@@ -8,9 +8,11 @@
 // the caller plans again from where the robot is. `sacnav eval --global-plan explored`
 // (docs/METRICS.md). It knows only the arena's outer bounds, which the simulator's walls are.
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "sacnav/core/config.hpp"
 #include "sacnav/geom/vec2.hpp"
 
 namespace sacnav {
@@ -20,12 +22,25 @@ struct ExploredPlanConfig {
   double clearance{0.1};   ///< metres beyond the robot radius the plan keeps where it can
   double narrow{0.02};     ///< metres kept where `clearance` finds no path (narrow passages)
   double free_near{0.25};  ///< metres around the robot and the goal passable whatever is marked
+
+  void visit(FieldVisitor& v) {
+    v.field("cell", cell, "m");
+    v.field("clearance", clearance, "m");
+    v.field("narrow", narrow, "m");
+    v.field("free_near", free_near, "m");
+  }
 };
+
+/// Throws InputError naming `source`, `prefix` + the key and the value for an unusable setting:
+/// cell in (0, 1] m, 0 <= narrow <= clearance <= 10 m, free_near in [0, 10] m.
+void validate_explored_plan_config(const ExploredPlanConfig& config, const std::string& source,
+                                   const std::string& prefix);
 
 class ExploredPlanner {
  public:
   /// A grid over the arena [-width/2, width/2] x [-height/2, height/2] (metres) for a robot of
-  /// `robot_radius` metres. Throws InputError for a non-positive size or cell.
+  /// `robot_radius` metres. Throws InputError for a non-positive size, an unusable config
+  /// (validate_explored_plan_config) or a grid of more than 4e7 nodes.
   ExploredPlanner(double arena_width, double arena_height, double robot_radius,
                   ExploredPlanConfig config = {});
 

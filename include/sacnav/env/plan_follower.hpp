@@ -3,6 +3,7 @@
 // local planner drives toward a sub-goal that moves along it, `lookahead` metres ahead of the
 // robot's projection onto the path (the goal itself once it is that close). Used by NavEnv (the
 // evaluator's --global-plan) and by the ROS control core (the `plan` topic).
+#include <cstddef>
 #include <vector>
 
 #include "sacnav/geom/vec2.hpp"
@@ -11,10 +12,13 @@ namespace sacnav {
 
 class PlanFollower {
  public:
-  /// Takes a path (metres, start first, goal last; >= 1 point, finite). Allocates; the queries
-  /// below do not. Progress along the path restarts at its first point.
+  /// Takes a path (metres, start first, goal last; >= 1 point, finite). Allocates beyond the
+  /// reserve()d room; the queries below do not. Progress along the path restarts at its first
+  /// point.
   void set_plan(const std::vector<Vec2>& points);
   void clear();
+  /// Room for plans of up to `points` points without allocating.
+  void reserve(std::size_t points);
   bool active() const { return !points_.empty(); }
 
   /// The sub-goal for a robot at `p`: `p` is projected onto the path between the last projection

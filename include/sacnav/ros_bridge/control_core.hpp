@@ -1,10 +1,14 @@
 #pragma once
 // The planner node's logic without ROS: input freshness, goal handling, observation building,
 // the policy call, NaN checks and limits. The node feeds it messages and publishes what tick()
-// returns. Nothing here allocates after construction.
+// returns. Nothing here allocates after construction but set_goal and set_plan, and, with
+// global_plan "explored", a scan that re-plans may when the planner's search buffers grow past
+// their largest search so far (the tick never does).
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sacnav/env/explored_plan.hpp"
 #include "sacnav/env/plan_follower.hpp"
 #include "sacnav/env/policy.hpp"
 #include "sacnav/planners/safety_shield.hpp"
@@ -56,17 +60,24 @@ class ControlCore {
   ScanCheck on_scan(const LaserScanView& scan, double mounting_yaw, double receive_time);
   /// Robot pose in the odometry frame, received at `receive_time` (seconds).
   void on_odom(Pose2 pose, double receive_time);
-  /// A new goal in the odometry frame: resets the policy and the goal-reached latch.
+  /// A new goal in the odometry frame: resets the policy and the goal-reached latch. With
+  /// global_plan "explored" it also starts a new map (the box around the robot and the goal,
+  /// explored_map_margin beyond it) and drops the plan; a map over the grid limit throws
+  /// InputError and nothing changes. Allocates (the goal callback, not the control tick).
   void set_goal(Vec2 goal);
   /// Clears the goal and the plan.
   void clear_goal();
   /// A global plan in the odometry frame (start first, goal last): the policy then drives toward
   /// the sub-goal plan_lookahead metres along it, and the plan's end becomes the goal (the policy
   /// is reset only when that goal changes, so a re-published plan keeps its memory). An empty plan
-  /// clears the plan and keeps the goal. Non-finite points: InputError, nothing changes.
-  /// Allocates (the plan callback, not the control tick).
+  /// clears the plan and keeps the goal. Non-finite points, or global_plan "explored" (the node
+  /// plans itself): InputError, nothing changes. Allocates (the plan callback, not the control
+  /// tick).
   void set_plan(const std::vector<Vec2>& points);
   const PlanFollower& plan() const { return plan_; }
+  /// With global_plan "explored": the plans made since the goal was set (each scan that shows a
+  /// new obstacle on the current plan makes one); 0 otherwise.
+  int explored_plans() const { return explored_ && explored_ready_ ? explored_->plans() : 0; }
   /// After this, every tick() returns zero with kShutdown.
   void shutdown() { shutdown_ = true; }
 
@@ -82,6 +93,9 @@ class ControlCore {
 
  private:
   ControlOutput stop(ControlOutput out, ControlState state);
+  /// Marks the accepted scan's hit points on the explored map; plans again when they block the
+  /// current plan (then plan_ follows the new one, or is cleared when there is none).
+  void update_explored();
   PlannerNodeConfig config_;
   Policy& policy_;
   ScanConverter converter_;
@@ -106,6 +120,13 @@ class ControlCore {
   std::vector<double> sector_cos_, sector_sin_;  // sector directions, robot frame
   std::vector<double> hit_x_, hit_y_;            // the sectors' hit points (line of sight)
   SafetyShield shield_;                          // used with config_.shield.enabled
+  // global_plan "explored": the map of the current goal, centred at explored_origin_ (odometry
+  // frame; the planner's grid is centred at 0), and the plan buffer (reserved with the map).
+  bool explored_mode_{false};
+  bool explored_ready_{false};
+  std::unique_ptr<ExploredPlanner> explored_;
+  Vec2 explored_origin_;
+  std::vector<Vec2> explored_path_;
 };
 
 }  // namespace sacnav

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sacnav/core/config.hpp"
+#include "sacnav/env/explored_plan.hpp"
 #include "sacnav/env/nav_env.hpp"
 #include "sacnav/planners/safety_shield.hpp"
 #include "sacnav/sim/scenario.hpp"
@@ -42,6 +43,15 @@ struct PlannerNodeConfig {
   /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
   /// (PlanFollower::visible_subgoal), < 0: off.
   double plan_sight_margin{-1.0};
+  /// Where the sub-goal comes from: "topic" (a nav_msgs/Path on plan_topic when one is published,
+  /// else the goal itself) or "explored" (the node's own plan on a map of its scans in the
+  /// odometry frame, re-planned when a newly seen obstacle blocks it, as `sacnav eval
+  /// --global-plan explored`; plan_topic is then not read).
+  std::string global_plan{"topic"};
+  /// metres the explored map extends beyond the box around the robot and the goal (per goal)
+  double explored_map_margin{10.0};
+  std::string explored_plan_topic{"sacnav/explored_plan"};  ///< the explored plan (Rviz)
+  ExploredPlanConfig explored;  ///< the explored map's grid and the plan's clearance
   std::string cmd_vel_topic{"cmd_vel"};
   std::string status_topic{"sacnav/status"};
   std::string path_topic{"sacnav/path"};
@@ -68,6 +78,9 @@ struct PlannerNodeConfig {
     v.field("plan_topic", plan_topic);
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
+    v.field("global_plan", global_plan);
+    v.field("explored_map_margin", explored_map_margin, "m");
+    v.field("explored_plan_topic", explored_plan_topic);
     v.field("cmd_vel_topic", cmd_vel_topic);
     v.field("status_topic", status_topic);
     v.field("path_topic", path_topic);
@@ -80,6 +93,7 @@ struct PlannerNodeConfig {
     v.field("path_max_poses", path_max_poses, "count");
     v.field("transform_timeout", transform_timeout, "s");
     v.field("sector_half_width_deg", sector_half_width_deg, "deg (0 = half the beam spacing)");
+    v.section("explored", explored);
     v.section("safety", safety);
     v.section("shield", shield);
     v.section("robot", robot);

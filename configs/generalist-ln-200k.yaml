@@ -1,0 +1,44 @@
+# The LayerNorm-critic ablation of docs/ALGORITHMS.md (issue 11 item 6): configs/generalist-algos-200k.yaml
+# with sac.critic_layer_norm: true (Linear -> LayerNorm -> ReLU in both critics), three seeds:
+#   sacnav train --config configs/generalist-ln-200k.yaml --seed S --out runs/ablate/ln/seed-S
+# The algorithm comparison of docs/REPRODUCTION.md "Where learning works": configs/generalist.yaml
+# with the 400 training worlds pre-generated once (the same generator and seeds 1-400:
+#   sacnav scenario generate --family mixed --count 400 --seed 1 --out runs/worlds-train)
+# and a 200 k-step budget; the replay comes from --algo:
+#   sacnav train --config configs/generalist-algos-200k.yaml --algo per-sac --seed 1 --out runs/algos/per-sac/seed-1
+# The generalist planner (issue 11): SAC on a distribution of generated worlds with sampled
+# start/goal pairs, geodesic reward shaping and the generalist observation (36 sectors over
+# 360 deg, 3 stacked scans, previous command, arena-free goal distance). Training worlds: the
+# mixed family, generator seeds 1-400 (made at the start of the run, ~3 min); validation and test
+# worlds use seeds >= 500000 and are never drawn here (validate_train_config refuses >= 100000).
+#   sacnav train --config configs/generalist.yaml --seed 1 --out runs/generalist/sac/seed-1
+algo: sac
+scenario: runs/worlds-train
+env: nav
+steps: 200000
+warmup_steps: 5000
+updates_per_step: 1
+update_every: 2
+buffer_capacity: 1000000
+eval_every: 200
+eval_episodes: 1
+eval_sampled: 1
+checkpoint_every: 50
+threads: 1
+sac:
+  hidden: [256, 256]
+  batch_size: 128
+  critic_layer_norm: true
+nav:
+  reward: {preset: geodesic, goal_reward: 100, collision_reward: -100, progress_gain: 10, step_cost: 0.02, geodesic_cell: 0.025}
+  start_goal: sampled
+  fixed_pair_probability: 0.25
+  require_reachable: true
+  min_separation: 1.0
+  observation: {preset: generalist}
+# Held-out validation worlds for the periodic evaluations (policy_best.sacnav, evals.csv).
+eval_worlds:
+  count: 20
+  seed_begin: 500000
+  generator: {family: mixed}
+keep_policies: true
