@@ -11,3 +11,8 @@
 shield: {enabled: true, horizon: 0.3, margin: 0.03, steer_samples: 21, steer_weight: 1.0,
          recovery_after: 10}
 plan_sight_margin: 0.05
+# plan_clearance 0.07 (0.1, the default, until 2026-12-24): the metres both plans (shortest,
+# explored) keep beyond the radius where the world allows; chosen on the validation worlds
+# (360 episodes, seed 2000; explored: 350 -> 351 goals, SPL 0.844 -> 0.864; shortest 352 -> 353,
+# SPL 0.911 -> 0.918; clearance 0.03 / 0.05 gave 348 / 350 goals; docs/GENERALIZATION.md).
+plan_clearance: 0.07
