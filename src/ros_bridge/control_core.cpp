@@ -59,10 +59,6 @@ ControlCore::ControlCore(const PlannerNodeConfig& config, Policy& policy)
       shield_(config.robot, config.lidar, 1.0 / config.control_rate, config.shield),
       explored_mode_(config.global_plan == "explored") {
   check_policy_sensor(policy, config.lidar, "planner node");
-  if (config.global_plan != "topic" && !explored_mode_) {
-    throw InputError("planner node: global_plan = '" + config.global_plan +
-                     "': must be topic or explored");
-  }
   const int sectors = converter_.layout().sectors;
   observation_.ranges.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
   scan_buffer_.assign(static_cast<std::size_t>(sectors), converter_.layout().range_cap);
@@ -86,7 +82,7 @@ ScanCheck ControlCore::on_scan(const LaserScanView& scan, double mounting_yaw,
   scan_pose_ = pose_;
   scan_new_ = true;
   has_scan_ = true;
-  if (explored_ready_ && has_odom_) update_explored();
+  if (explored_mode_ && has_goal_ && has_odom_) update_explored();
   return check;
 }
 
@@ -128,7 +124,6 @@ void ControlCore::set_goal(Vec2 goal) {
     }
     explored_origin_ = (lo + hi) * 0.5;
     explored_->reset(goal - explored_origin_);
-    explored_ready_ = true;
     // Room for any plan of the size a grid path takes in practice (the tick must not allocate).
     const auto room = static_cast<std::size_t>(4.0 * (width + height) / config_.explored.cell);
     explored_path_.reserve(room);
@@ -145,7 +140,6 @@ void ControlCore::set_goal(Vec2 goal) {
 void ControlCore::clear_goal() {
   has_goal_ = false;
   goal_reached_ = false;
-  explored_ready_ = false;
   plan_.clear();
 }
 

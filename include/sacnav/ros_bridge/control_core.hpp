@@ -77,7 +77,7 @@ class ControlCore {
   const PlanFollower& plan() const { return plan_; }
   /// With global_plan "explored": the plans made since the goal was set (each scan that shows a
   /// new obstacle on the current plan makes one); 0 otherwise.
-  int explored_plans() const { return explored_ && explored_ready_ ? explored_->plans() : 0; }
+  int explored_plans() const { return explored_mode_ && has_goal_ ? explored_->plans() : 0; }
   /// After this, every tick() returns zero with kShutdown.
   void shutdown() { shutdown_ = true; }
 
@@ -120,10 +120,10 @@ class ControlCore {
   std::vector<double> sector_cos_, sector_sin_;  // sector directions, robot frame
   std::vector<double> hit_x_, hit_y_;            // the sectors' hit points (line of sight)
   SafetyShield shield_;                          // used with config_.shield.enabled
-  // global_plan "explored": the map of the current goal, centred at explored_origin_ (odometry
-  // frame; the planner's grid is centred at 0), and the plan buffer (reserved with the map).
+  // global_plan "explored": the map of the current goal (made by every set_goal, so it exists
+  // whenever has_goal_), centred at explored_origin_ (odometry frame; the planner's grid is
+  // centred at 0), and the plan buffer (reserved with the map).
   bool explored_mode_{false};
-  bool explored_ready_{false};
   std::unique_ptr<ExploredPlanner> explored_;
   Vec2 explored_origin_;
   std::vector<Vec2> explored_path_;

@@ -78,7 +78,7 @@ struct PlannerNodeConfig {
     v.field("plan_topic", plan_topic);
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
-    v.field("global_plan", global_plan);
+    v.choice("global_plan", global_plan, {"topic", "explored"});
     v.field("explored_map_margin", explored_map_margin, "m");
     v.field("explored_plan_topic", explored_plan_topic);
     v.field("cmd_vel_topic", cmd_vel_topic);
