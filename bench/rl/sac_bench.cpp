@@ -94,12 +94,14 @@ BENCHMARK(BM_SacUpdatePhases)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Acting for N observations at once (Agent::act_batch) at the generalist's size (113 -> 2x256).
+// Acting for N observations at once (Agent::act_batch): args {rows, learner threads, width,
+// depth}; obs 113 (the generalist's). With 2 threads the rows are split over the two-thread
+// update's threads (SacAgent::act_batch).
 void BM_SacActBatch(benchmark::State& state) {
-  sacnav::set_learner_threads(1);
-  sacnav::SacConfig config;
-  config.hidden = {256, 256};
   const int rows = static_cast<int>(state.range(0));
+  sacnav::set_learner_threads(static_cast<int>(state.range(1)));
+  sacnav::SacConfig config;
+  config.hidden.assign(static_cast<std::size_t>(state.range(3)), static_cast<int>(state.range(2)));
   sacnav::Rng rng(1);
   sacnav::SacAgent agent(113, 2, config, rng);
   std::vector<float> obs(static_cast<std::size_t>(rows) * 113), actions(2 * rows);
@@ -111,7 +113,12 @@ void BM_SacActBatch(benchmark::State& state) {
   }
   state.counters["obs/s"] =
       benchmark::Counter(static_cast<double>(rows), benchmark::Counter::kIsIterationInvariantRate);
+  sacnav::set_learner_threads(1);
 }
-BENCHMARK(BM_SacActBatch)->Arg(1)->Arg(16)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_SacActBatch)
+    ->ArgsProduct({{1, 8, 16}, {1, 2}, {256}, {2}})
+    ->ArgsProduct({{1, 8, 16}, {1, 2}, {512}, {3}})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 }  // namespace

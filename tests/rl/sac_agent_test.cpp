@@ -830,6 +830,48 @@ TEST(SacAgent, ActBatchMatchesOneActPerObservation) {
   }
 }
 
+// On two threads act_batch splits the rows: the actions of act() per observation to rounding, the
+// same noise stream, and the same bits on every call (odd row counts give the worker the extra
+// row).
+TEST(SacAgent, ActBatchOnTwoThreadsMatchesOneActPerObservation) {
+  Rng rng(61);
+  SacAgent agent(9, 2, small_config(), rng);
+  const Batch b = random_batch(8, 9, 2, rng);
+  agent.update(b, rng);
+  nn::set_pair_threads(true);
+  for (int rows : {3, 4, 17, 16}) {
+    const long tasks_before = SacAgentTesting::worker_tasks(agent);
+    std::vector<float> obs(static_cast<std::size_t>(rows) * 9);
+    for (float& x : obs) x = static_cast<float>(rng.uniform(-1, 1));
+    for (bool deterministic : {true, false}) {
+      Rng r1(80 + rows), r2(80 + rows), r3(80 + rows);
+      std::vector<float> batched(static_cast<std::size_t>(rows) * 2), again(batched.size()),
+          single(batched.size());
+      agent.act_batch(obs.data(), rows, batched.data(), deterministic, r1);
+      agent.act_batch(obs.data(), rows, again.data(), deterministic, r3);
+      for (int i = 0; i < rows; ++i) {
+        agent.act(obs.data() + static_cast<std::size_t>(i) * 9, single.data() + 2 * i,
+                  deterministic, r2);
+      }
+      for (std::size_t i = 0; i < batched.size(); ++i) {
+        EXPECT_NEAR(batched[i], single[i], 2e-6) << "rows " << rows << " entry " << i;
+        EXPECT_EQ(batched[i], again[i]) << "rows " << rows << " entry " << i;
+      }
+      EXPECT_EQ(r1.uniform(0, 1), r2.uniform(0, 1)) << "noise streams diverged";
+    }
+    // Two calls per setting split from 4 rows on; 3 rows stay on one thread.
+    EXPECT_EQ(SacAgentTesting::worker_tasks(agent) - tasks_before, rows >= 4 ? 4 : 0) << rows;
+  }
+  // A net whose half batch passes 2^20 multiply-adds per layer is not split.
+  SacConfig wide = small_config();
+  wide.hidden = {512, 512};
+  SacAgent big(9, 2, wide, rng);
+  std::vector<float> obs(16 * 9, 0.25f), actions(32);
+  big.act_batch(obs.data(), 16, actions.data(), true, rng);
+  EXPECT_EQ(SacAgentTesting::worker_tasks(big), 0);
+  nn::set_pair_threads(false);
+}
+
 TEST(SacConfig, RejectsBadValuesAndParsesHidden) {
   SacConfig c;
   c.gamma = 1.5;

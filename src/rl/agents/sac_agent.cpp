@@ -39,6 +39,13 @@ using nn::read_tensor;
 using nn::write_tensor;
 
 constexpr double kTwoPiConst = 2.0 * 3.14159265358979323846;
+// act_batch splits its rows over the two-thread update's threads from kActSplitRows rows on
+// (fewer: the fork/join costs more than half a small forward saves) while half the rows times the
+// largest layer stays within kActSplitWork multiply-adds. Measured (docs/BENCHMARKS.md): 16 rows
+// at 2x256 2.1x faster split, at 3x512 slower on OpenBLAS's native kernel here (larger products
+// are packed, and each thread streams all the weights).
+constexpr int kActSplitRows = 4;
+constexpr std::int64_t kActSplitWork = std::int64_t{1} << 20;
 constexpr char kAgentMagic[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'T', '1'};
 // The same layout with sac.critic_layer_norm (critic tensors hold the LayerNorm gains and biases).
 constexpr char kAgentMagicNorm[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'L', '1'};
@@ -54,8 +61,9 @@ struct SacAgent::Impl {
   // Rows: actor [next_obs; obs] (2B), critics [(obs, a); (obs, a_pi)] (2B), targets B or 2B.
   // With a separate actor batch, the obs of rows [B, 2B) (actor and a_pi critic rows) come from it.
   Activations actor_act, critic_act[2], target_act[2], act1;
-  // act_batch: activations for act_rows observations (grown on demand) and its policy noise.
-  Activations act_many;
+  // act_batch: activations for act_rows observations (grown on demand) and its policy noise;
+  // with the two-thread update the second half of the rows goes through act_many_second.
+  Activations act_many, act_many_second;
   std::int64_t act_rows{0};
   std::vector<float> act_noise;
   std::int64_t target_rows;
@@ -569,20 +577,40 @@ struct SacAgent::Impl {
     const int A = action_dim;
     if (rows > act_rows) {
       act_many = Activations(actor.sizes, rows, device);
+      act_many_second = Activations(actor.sizes, rows - rows / 2, device);
       act_rows = rows;
     }
-    std::memcpy(act_many.h[0].data_ptr<float>(), obs,
-                sizeof(float) * static_cast<std::size_t>(rows) * obs_dim);
     if (!deterministic) {
       act_noise.resize(static_cast<std::size_t>(rows) * A);
       for (float& e : act_noise) e = static_cast<float>(rng.normal());
     }
-    forward(actor.nets[0], act_many, rows);
+    // Two threads (the two-thread update's worker): rows [0, first) here, the rest on the worker
+    // into its own buffers. A row's bits can then differ from the one-call forward's in the last
+    // place (the products' kernels depend on the row count), never between runs.
+    std::int64_t largest = 0;
+    for (std::size_t l = 0; l + 1 < actor.sizes.size(); ++l) {
+      largest = std::max<std::int64_t>(largest, std::int64_t{actor.sizes[l]} * actor.sizes[l + 1]);
+    }
+    const bool split = rows >= kActSplitRows && (rows / 2) * largest <= kActSplitWork;
+    nn::PairRunner* const p = split ? pair() : nullptr;
+    const int first = p != nullptr ? rows / 2 : rows;
+    const std::size_t width = static_cast<std::size_t>(obs_dim);
+    std::memcpy(act_many.h[0].data_ptr<float>(), obs, sizeof(float) * first * width);
+    if (p != nullptr) {
+      std::memcpy(act_many_second.h[0].data_ptr<float>(), obs + first * width,
+                  sizeof(float) * (rows - first) * width);
+      p->run([&] { forward(actor.nets[0], act_many, first); },
+             [&] { forward(actor.nets[0], act_many_second, rows - first); });
+    } else {
+      forward(actor.nets[0], act_many, rows);
+    }
     const float* out = act_many.h.back().data_ptr<float>();
+    const float* out_second = act_many_second.h.back().data_ptr<float>();
     const float lo = static_cast<float>(config.log_std_min);
     const float hi = static_cast<float>(config.log_std_max);
     for (int r = 0; r < rows; ++r) {
-      const float* o = out + static_cast<std::size_t>(r) * 2 * A;
+      const float* o = r < first ? out + static_cast<std::size_t>(r) * 2 * A
+                                 : out_second + static_cast<std::size_t>(r - first) * 2 * A;
       float* a = actions + static_cast<std::size_t>(r) * A;
       for (int j = 0; j < A; ++j) {
         float u = o[j];
@@ -765,6 +793,11 @@ void SacAgentTesting::time_phases(SacAgent& agent, bool on) {
 
 std::array<double, SacAgentTesting::kPhases> SacAgentTesting::phase_seconds(const SacAgent& agent) {
   return agent.impl_->phase_seconds;
+}
+
+long SacAgentTesting::worker_tasks(const SacAgent& agent) {
+  const auto& runner = agent.impl_->pair_runner;
+  return runner ? static_cast<long>(runner->tasks()) : 0;
 }
 
 void SacAgentTesting::use_blas_path(bool on) {

@@ -32,6 +32,8 @@ struct SacAgentTesting {
   /// False: every agent's CPU passes take the ATen operators instead of the direct BLAS path
   /// (src/rl/nn/network.hpp), for the equivalence tests. Process-wide; true by default.
   static void use_blas_path(bool on);
+  /// Tasks the agent's two-thread worker has run (0 before its first two-thread call).
+  static long worker_tasks(const SacAgent& agent);
 };
 
 }  // namespace sacnav

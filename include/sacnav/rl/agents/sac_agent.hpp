@@ -49,7 +49,10 @@ class SacAgent final : public Agent {
   void act(const float* obs, float* action, bool deterministic, Rng& rng) override;
   /// The same for `rows` observations in one actor forward (on the CPU; elsewhere row by row).
   /// The noise is drawn in the order of `rows` act() calls; the squashing is a plain loop, so an
-  /// action can differ from act()'s in the last bit.
+  /// action can differ from act()'s in the last bit. With the two-thread update on (2 learner
+  /// threads) 4 or more rows of a small enough net (half the rows times the largest layer within
+  /// 2^20 multiply-adds) are split over the two threads: the same actions to rounding, the same
+  /// noise stream, the same bits in every run with the same threads.
   void act_batch(const float* obs, int rows, float* actions, bool deterministic, Rng& rng) override;
 
   /// Serialized state: all networks, Adam moments, step counters, log alpha. load() throws
