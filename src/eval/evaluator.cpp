@@ -33,6 +33,10 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   if (!(config.plan_clearance >= 0.0 && config.plan_clearance <= 1.0)) {
     fail("plan_clearance", std::to_string(config.plan_clearance), "must be in [0, 1] m");
   }
+  if (!(config.plan_narrow_clearance <= config.plan_clearance)) {
+    fail("plan_narrow_clearance", std::to_string(config.plan_narrow_clearance),
+         "must be at most plan_clearance (negative: the planners' own)");
+  }
   if (!(config.plan_lookahead > 0.0 && config.plan_lookahead <= 10.0)) {
     fail("plan_lookahead", std::to_string(config.plan_lookahead), "must be in (0, 10] m");
   }
@@ -181,7 +185,8 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
                       "evaluation config");
   std::unique_ptr<GlobalPlanner> planner;
   if (config.global_plan == "shortest") {
-    planner = std::make_unique<GlobalPlanner>(*scenario, config.plan_clearance, 0.0);
+    planner = std::make_unique<GlobalPlanner>(*scenario, config.plan_clearance, 0.0,
+                                              config.plan_narrow_clearance);
   }
   MetricsReference reference;
   reference.goal_tolerance = env_config.reward.goal_tolerance;
@@ -211,7 +216,9 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
         if (config.global_plan == "explored") {
           ExploredPlanConfig explored;
           explored.clearance = config.plan_clearance;
-          explored.narrow = std::min(explored.narrow, config.plan_clearance);
+          explored.narrow = config.plan_narrow_clearance >= 0.0
+                                ? config.plan_narrow_clearance
+                                : std::min(explored.narrow, config.plan_clearance);
           e.set_explored_plan(explored, config.plan_lookahead, config.plan_min_lookahead,
                               config.plan_sight_margin);
           return;

@@ -282,12 +282,17 @@ ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
   return result;
 }
 
-GlobalPlanner::GlobalPlanner(const Scenario& scenario, double clearance, double time)
+GlobalPlanner::GlobalPlanner(const Scenario& scenario, double clearance, double time, double narrow)
     : clear_(scenario, scenario.robot.radius + clearance, time),
-      exact_(scenario, scenario.robot.radius, time) {}
+      exact_(scenario, scenario.robot.radius, time) {
+  if (narrow >= 0.0 && narrow < clearance) {
+    narrow_.emplace(scenario, scenario.robot.radius + narrow, time);
+  }
+}
 
 ShortestPath GlobalPlanner::plan(Vec2 start, Vec2 goal) const {
   ShortestPath path = clear_.find(start, goal);
+  if (!path.found && narrow_) path = narrow_->find(start, goal);
   if (!path.found) path = exact_.find(start, goal);
   return path;
 }

@@ -312,6 +312,20 @@ TEST(EvalConfig, BadValuesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("bootstrap_resamples"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("f.yaml"), std::string::npos);
   }
+  // The narrow step of a plan lies below its clearance (negative: the planners' own).
+  for (double narrow : {0.11, std::nan("")}) {
+    c = EvalConfig{};
+    c.plan_narrow_clearance = narrow;
+    try {
+      validate_eval_config(c, "f.yaml");
+      FAIL() << narrow;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("plan_narrow_clearance"), std::string::npos);
+    }
+  }
+  c = EvalConfig{};
+  c.plan_narrow_clearance = 0.035;
+  validate_eval_config(c, "f.yaml");
 }
 
 TEST(EvalConfig, YamlRoundTrip) {

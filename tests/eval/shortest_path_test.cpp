@@ -127,6 +127,40 @@ TEST(ShortestPath, GapBetweenTwoCirclesIsUsedOnlyIfTheRobotFits) {
   EXPECT_NEAR(wide.find({-1.0, 0.0}, {1.0, 0.0}).length, 2.0, 1e-12);  // gap 0.3 > 0.21
 }
 
+// Where a path crosses x = 0 (the first crossing; NaN if it never does).
+double crossing_y(const std::vector<Vec2>& points) {
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    const Vec2 a = points[k - 1], b = points[k];
+    if ((a.x <= 0.0) != (b.x <= 0.0)) return a.y + (b.y - a.y) * (0.0 - a.x) / (b.x - a.x);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+TEST(GlobalPlanner, NarrowStepPrefersAPassageTheRobotCanDriveThrough) {
+  // A wall across x = 0 with a 0.275 m gap on the straight line and a 0.32 m gap at y 0.8-1.12.
+  // Clearance 0.07 (needs 0.35 m) fits neither, so the plan falls back; to the exact radius
+  // (0.21 m) it takes the straight gap, through a narrow step of 0.035 (0.28 m) the wider one.
+  const Scenario s = scene(
+      "[{box: {x: 0.0, y: -1.06875, width: 0.1, height: 1.8625}},"
+      " {box: {x: 0.0, y: 0.46875, width: 0.1, height: 0.6625}},"
+      " {box: {x: 0.0, y: 1.56, width: 0.1, height: 0.88}}]");
+  const Vec2 start{-1.0, 0.0}, goal{1.0, 0.0};
+  const ShortestPath exact = GlobalPlanner(s, 0.07).plan(start, goal);
+  ASSERT_TRUE(exact.found);
+  EXPECT_NEAR(crossing_y(exact.points), 0.0, 1e-6);
+  const ShortestPath wide = GlobalPlanner(s, 0.07, 0.0, 0.035).plan(start, goal);
+  ASSERT_TRUE(wide.found);
+  EXPECT_GT(crossing_y(wide.points), 0.8 + 0.14 - 1e-6);
+  EXPECT_LT(crossing_y(wide.points), 1.12 - 0.14 + 1e-6);
+  EXPECT_GT(wide.length, exact.length + 0.5);
+  // A narrow step that fits the straight gap (0.02: 0.25 m) takes it; one at or above the
+  // clearance is no step at all.
+  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, 0.02).plan(start, goal).points), 0.0, 1e-6);
+  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, 0.07).plan(start, goal).points), 0.0, 1e-6);
+  // Where even the narrow step finds nothing, the exact radius still does.
+  EXPECT_TRUE(GlobalPlanner(s, 0.07, 0.0, 0.06).plan(start, goal).found);
+}
+
 }  // namespace
 }  // namespace sacnav
 

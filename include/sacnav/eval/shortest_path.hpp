@@ -5,6 +5,7 @@
 // the polygon and discs of the radius around its vertices), so every shortest path is made of
 // straight segments tangent to circles and arcs along them. The graph holds those bitangents and
 // arcs; Dijkstra finds the shortest. Obstacles are those active at time 0 (see docs/METRICS.md).
+#include <optional>
 #include <vector>
 
 #include "sacnav/sim/scenario.hpp"
@@ -69,16 +70,22 @@ class ShortestPathGraph {
 
 /// The global plan a robot on a known map gets, as a global planner on an inflated costmap gives
 /// it: the shortest path keeping `clearance` metres beyond the robot radius where the world
-/// allows, else the exact-radius shortest path. One place for `sacnav eval --global-plan shortest`
-/// and for training with sub-goals (nav.plan_probability).
+/// allows; else, with `narrow` in [0, clearance), the shortest path keeping `narrow` metres (a
+/// passage the robot can drive through is wider than its diameter plus the clearance its
+/// collision rule and its shield need; one only wider than the diameter is a trap for it); else
+/// the exact-radius shortest path. One place for `sacnav eval --global-plan shortest` and for
+/// training with sub-goals (nav.plan_probability).
 class GlobalPlanner {
  public:
-  GlobalPlanner(const Scenario& scenario, double clearance, double time = 0.0);
+  /// `narrow` < 0 (default): no middle step.
+  GlobalPlanner(const Scenario& scenario, double clearance, double time = 0.0,
+                double narrow = -1.0);
   /// found = false only if the goal is unreachable even at the exact radius.
   ShortestPath plan(Vec2 start, Vec2 goal) const;
 
  private:
   ShortestPathGraph clear_;
+  std::optional<ShortestPathGraph> narrow_;
   ShortestPathGraph exact_;
 };
 
