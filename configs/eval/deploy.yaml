@@ -16,3 +16,12 @@ plan_sight_margin: 0.05
 # (360 episodes, seed 2000; explored: 350 -> 351 goals, SPL 0.844 -> 0.864; shortest 352 -> 353,
 # SPL 0.911 -> 0.918; clearance 0.03 / 0.05 gave 348 / 350 goals; docs/GENERALIZATION.md).
 plan_clearance: 0.07
+# plan_narrow_clearance 0.035 (2026-12-24, fourth session; before: none, the known-map plan fell
+# back from 0.07 straight to the exact radius and took 0.274 m diagonal gaps of cellular worlds
+# that a robot kept 0.135 m from every point cannot drive through): where 0.07 finds no path the
+# plans keep 0.035 m (gaps >= 0.28 m) before the exact radius. Chosen on validation worlds only:
+# 80 cellular worlds (scenario generate --family cellular --count 80 --seed 600000, 320 episodes,
+# --sampled 3, seed 2000), shortest plan: none 291 goals, 0.03 288, 0.035 306, 0.04 304, 0.05 298;
+# the 360 validation episodes: 353 -> 355; the explored plan (narrow tier 0.02 -> 0.035) the same
+# episodes on both sets (351 / 360, 283 / 320). docs/GENERALIZATION.md.
+plan_narrow_clearance: 0.035
