@@ -23,5 +23,6 @@ plan_clearance: 0.07
 # 80 cellular worlds (scenario generate --family cellular --count 80 --seed 600000, 320 episodes,
 # --sampled 3, seed 2000), shortest plan: none 291 goals, 0.03 288, 0.035 306, 0.04 304, 0.05 298;
 # the 360 validation episodes: 353 -> 355; the explored plan (narrow tier 0.02 -> 0.035) the same
-# episodes on both sets (351 / 360, 283 / 320). docs/GENERALIZATION.md.
-plan_narrow_clearance: 0.035
+# episodes on both sets (351 / 360, 283 / 320); steps [0.05, 0.035] and [0.06, 0.05, 0.035] 308.
+# docs/GENERALIZATION.md.
+plan_narrow_clearance: [0.035]

@@ -33,9 +33,14 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   if (!(config.plan_clearance >= 0.0 && config.plan_clearance <= 1.0)) {
     fail("plan_clearance", std::to_string(config.plan_clearance), "must be in [0, 1] m");
   }
-  if (!(config.plan_narrow_clearance <= config.plan_clearance)) {
-    fail("plan_narrow_clearance", std::to_string(config.plan_narrow_clearance),
-         "must be at most plan_clearance (negative: the planners' own)");
+  double previous_step = config.plan_clearance;
+  for (double step : config.plan_narrow_clearance) {
+    if (!(step >= 0.0 && step < previous_step)) {
+      fail("plan_narrow_clearance", std::to_string(step),
+           "each step must be >= 0 and below plan_clearance and the step before it (" +
+               std::to_string(previous_step) + " m)");
+    }
+    previous_step = step;
   }
   if (!(config.plan_lookahead > 0.0 && config.plan_lookahead <= 10.0)) {
     fail("plan_lookahead", std::to_string(config.plan_lookahead), "must be in (0, 10] m");
@@ -216,8 +221,8 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
         if (config.global_plan == "explored") {
           ExploredPlanConfig explored;
           explored.clearance = config.plan_clearance;
-          explored.narrow = config.plan_narrow_clearance >= 0.0
-                                ? config.plan_narrow_clearance
+          explored.narrow = !config.plan_narrow_clearance.empty()
+                                ? config.plan_narrow_clearance.back()
                                 : std::min(explored.narrow, config.plan_clearance);
           e.set_explored_plan(explored, config.plan_lookahead, config.plan_min_lookahead,
                               config.plan_sight_margin);

@@ -282,17 +282,21 @@ ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
   return result;
 }
 
-GlobalPlanner::GlobalPlanner(const Scenario& scenario, double clearance, double time, double narrow)
+GlobalPlanner::GlobalPlanner(const Scenario& scenario, double clearance, double time,
+                             const std::vector<double>& narrow)
     : clear_(scenario, scenario.robot.radius + clearance, time),
       exact_(scenario, scenario.robot.radius, time) {
-  if (narrow >= 0.0 && narrow < clearance) {
-    narrow_.emplace(scenario, scenario.robot.radius + narrow, time);
+  narrow_.reserve(narrow.size());
+  for (double step : narrow) {
+    if (step >= 0.0 && step < clearance)
+      narrow_.emplace_back(scenario, scenario.robot.radius + step, time);
   }
 }
 
 ShortestPath GlobalPlanner::plan(Vec2 start, Vec2 goal) const {
   ShortestPath path = clear_.find(start, goal);
-  if (!path.found && narrow_) path = narrow_->find(start, goal);
+  for (std::size_t k = 0; !path.found && k < narrow_.size(); ++k)
+    path = narrow_[k].find(start, goal);
   if (!path.found) path = exact_.find(start, goal);
   return path;
 }

@@ -312,19 +312,20 @@ TEST(EvalConfig, BadValuesAreInputErrors) {
     EXPECT_NE(std::string(e.what()).find("bootstrap_resamples"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("f.yaml"), std::string::npos);
   }
-  // The narrow step of a plan lies below its clearance (negative: the planners' own).
-  for (double narrow : {0.11, std::nan("")}) {
+  // The narrow steps of a plan descend below its clearance, none negative.
+  for (const std::vector<double>& narrow :
+       {std::vector<double>{0.11}, {0.1}, {std::nan("")}, {0.035, 0.05}, {0.05, -0.01}}) {
     c = EvalConfig{};
     c.plan_narrow_clearance = narrow;
     try {
       validate_eval_config(c, "f.yaml");
-      FAIL() << narrow;
+      FAIL() << narrow.front();
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("plan_narrow_clearance"), std::string::npos);
     }
   }
   c = EvalConfig{};
-  c.plan_narrow_clearance = 0.035;
+  c.plan_narrow_clearance = {0.05, 0.035};
   validate_eval_config(c, "f.yaml");
 }
 

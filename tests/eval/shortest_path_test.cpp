@@ -148,17 +148,21 @@ TEST(GlobalPlanner, NarrowStepPrefersAPassageTheRobotCanDriveThrough) {
   const ShortestPath exact = GlobalPlanner(s, 0.07).plan(start, goal);
   ASSERT_TRUE(exact.found);
   EXPECT_NEAR(crossing_y(exact.points), 0.0, 1e-6);
-  const ShortestPath wide = GlobalPlanner(s, 0.07, 0.0, 0.035).plan(start, goal);
+  const ShortestPath wide = GlobalPlanner(s, 0.07, 0.0, {0.035}).plan(start, goal);
   ASSERT_TRUE(wide.found);
   EXPECT_GT(crossing_y(wide.points), 0.8 + 0.14 - 1e-6);
   EXPECT_LT(crossing_y(wide.points), 1.12 - 0.14 + 1e-6);
   EXPECT_GT(wide.length, exact.length + 0.5);
   // A narrow step that fits the straight gap (0.02: 0.25 m) takes it; one at or above the
   // clearance is no step at all.
-  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, 0.02).plan(start, goal).points), 0.0, 1e-6);
-  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, 0.07).plan(start, goal).points), 0.0, 1e-6);
-  // Where even the narrow step finds nothing, the exact radius still does.
-  EXPECT_TRUE(GlobalPlanner(s, 0.07, 0.0, 0.06).plan(start, goal).found);
+  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, {0.02}).plan(start, goal).points), 0.0, 1e-6);
+  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, {0.07}).plan(start, goal).points), 0.0, 1e-6);
+  // Where even the narrow step finds nothing, the exact radius still does; steps are tried in
+  // turn (0.06 finds nothing, 0.035 the wider gap).
+  EXPECT_TRUE(GlobalPlanner(s, 0.07, 0.0, {0.06}).plan(start, goal).found);
+  EXPECT_NEAR(crossing_y(GlobalPlanner(s, 0.07, 0.0, {0.06}).plan(start, goal).points), 0.0, 1e-6);
+  EXPECT_GT(crossing_y(GlobalPlanner(s, 0.07, 0.0, {0.06, 0.035, 0.02}).plan(start, goal).points),
+            0.8);
 }
 
 }  // namespace

@@ -30,10 +30,11 @@ struct EvalConfig {
   std::string global_plan{"none"};
   double plan_lookahead{1.0};  ///< metres along the plan to the sub-goal (global_plan)
   double plan_clearance{0.1};  ///< metres the plan keeps beyond the robot radius (if it can)
-  /// Metres beyond the radius a plan keeps where plan_clearance finds no path (shortest: before
-  /// falling back to the exact radius; explored: its `narrow`). < 0: the planners' own (shortest:
-  /// straight to the exact radius; explored: min(0.02, plan_clearance)).
-  double plan_narrow_clearance{-1.0};
+  /// Metres beyond the radius a plan keeps where plan_clearance finds no path, descending steps
+  /// (shortest: each in turn before falling back to the exact radius; explored: the last, as its
+  /// `narrow`). Empty: the planners' own (shortest: straight to the exact radius; explored:
+  /// min(0.02, plan_clearance)).
+  std::vector<double> plan_narrow_clearance;
   /// Metres; > 0: the lookahead scales with speed between this and plan_lookahead (NavEnv).
   double plan_min_lookahead{0.0};
   /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
@@ -52,7 +53,8 @@ struct EvalConfig {
     v.choice("global_plan", global_plan, {"none", "shortest", "explored"});
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_clearance", plan_clearance, "m");
-    v.field("plan_narrow_clearance", plan_narrow_clearance, "m (< 0 = the planners' own)");
+    v.field("plan_narrow_clearance", plan_narrow_clearance,
+            "m, descending (empty = the planners' own)");
     v.field("plan_min_lookahead", plan_min_lookahead, "m (0 = fixed lookahead)");
     v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
     v.section("shield", shield);

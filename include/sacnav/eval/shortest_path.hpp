@@ -5,7 +5,6 @@
 // the polygon and discs of the radius around its vertices), so every shortest path is made of
 // straight segments tangent to circles and arcs along them. The graph holds those bitangents and
 // arcs; Dijkstra finds the shortest. Obstacles are those active at time 0 (see docs/METRICS.md).
-#include <optional>
 #include <vector>
 
 #include "sacnav/sim/scenario.hpp"
@@ -70,22 +69,23 @@ class ShortestPathGraph {
 
 /// The global plan a robot on a known map gets, as a global planner on an inflated costmap gives
 /// it: the shortest path keeping `clearance` metres beyond the robot radius where the world
-/// allows; else, with `narrow` in [0, clearance), the shortest path keeping `narrow` metres (a
+/// allows; else the shortest path keeping each of the `narrow` steps in turn (metres, descending,
+/// each in [0, clearance); a
 /// passage the robot can drive through is wider than its diameter plus the clearance its
 /// collision rule and its shield need; one only wider than the diameter is a trap for it); else
 /// the exact-radius shortest path. One place for `sacnav eval --global-plan shortest` and for
 /// training with sub-goals (nav.plan_probability).
 class GlobalPlanner {
  public:
-  /// `narrow` < 0 (default): no middle step.
+  /// `narrow` empty (default): no middle step; steps outside [0, clearance) are skipped.
   GlobalPlanner(const Scenario& scenario, double clearance, double time = 0.0,
-                double narrow = -1.0);
+                const std::vector<double>& narrow = {});
   /// found = false only if the goal is unreachable even at the exact radius.
   ShortestPath plan(Vec2 start, Vec2 goal) const;
 
  private:
   ShortestPathGraph clear_;
-  std::optional<ShortestPathGraph> narrow_;
+  std::vector<ShortestPathGraph> narrow_;
   ShortestPathGraph exact_;
 };
 
