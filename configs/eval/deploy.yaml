@@ -26,3 +26,9 @@ plan_clearance: 0.07
 # episodes on both sets (351 / 360, 283 / 320); steps [0.05, 0.035] and [0.06, 0.05, 0.035] 308.
 # docs/GENERALIZATION.md.
 plan_narrow_clearance: [0.035]
+# plan_stuck_steps 100 (2026-12-24, fourth session): with the explored plan, 10 s without 5 cm of
+# progress along the plan close the passage 0.3 m ahead on the map and plan again (a passage the
+# map shows open that the shielded robot cannot drive through never asks for a new plan otherwise).
+# Validation only: cellular 283 -> 286 (50 steps) / 287 (100) of 320 goals, the 360 episodes
+# 351 -> 353 (SPL 0.864 -> 0.867). The known-map plan is not watched.
+plan_stuck_steps: 100

@@ -32,6 +32,9 @@ void validate_explored_plan_config(const ExploredPlanConfig& c, const std::strin
   if (!(c.free_near >= 0.0 && c.free_near <= 10.0)) {
     bad("free_near", "must be in [0, 10] m", c.free_near);
   }
+  if (c.stuck_steps < 0 || c.stuck_steps > 100000) {
+    bad("stuck_steps", "must be in [0, 100000] steps (0: off)", c.stuck_steps);
+  }
 }
 
 ExploredPlanner::ExploredPlanner(double arena_width, double arena_height, double robot_radius,
@@ -90,7 +93,7 @@ bool ExploredPlanner::made_for(double arena_width, double arena_height, double r
                                const ExploredPlanConfig& c) const {
   return width_ == arena_width && height_ == arena_height && radius_ == robot_radius &&
          config_.cell == c.cell && config_.clearance == c.clearance && config_.narrow == c.narrow &&
-         config_.free_near == c.free_near;
+         config_.free_near == c.free_near && config_.stuck_steps == c.stuck_steps;
 }
 
 void ExploredPlanner::reset(Vec2 goal) {
@@ -109,6 +112,9 @@ void ExploredPlanner::reset(Vec2 goal) {
   }
   ++epoch_;
   path_tier_ = -1;
+  path_points_.clear();
+  remaining_.clear();
+  stalled_ = 0;
   marked_ = 0;
   plans_ = 0;
   since_failure_ = kRetryAfter;
@@ -236,11 +242,66 @@ bool ExploredPlanner::plan(Vec2 from, std::vector<Vec2>& path) {
       path.push_back(position(nodes_[k]));
     }
     path.push_back(goal_);
+    path_points_ = path;
+    remaining_.assign(path.size(), 0.0);
+    for (std::size_t k = path.size() - 1; k-- > 0;) {
+      remaining_[k] = remaining_[k + 1] + norm(path[k + 1] - path[k]);
+    }
+    best_remaining_ = std::numeric_limits<double>::infinity();
+    stalled_ = 0;
     return true;
   }
   path_tier_ = -1;
+  path_points_.clear();
+  remaining_.clear();
   since_failure_ = 0;
   return false;
+}
+
+bool ExploredPlanner::watch(Vec2 robot) {
+  constexpr double kProgress = 0.05;  // metres the remaining length must drop by
+  constexpr double kAhead = 0.3;      // metres along the plan to the closed passage
+  constexpr double kBlock = 0.1;      // radius of the disc marked there
+  if (config_.stuck_steps == 0 || path_tier_ < 0 || path_points_.size() < 2) return false;
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path_points_.size(); ++k) {
+    const double d = norm(path_points_[k] - robot);
+    if (d < best) {
+      best = d;
+      nearest = k;
+    }
+  }
+  const double remaining = best + remaining_[nearest];
+  if (remaining < best_remaining_ - kProgress) {
+    best_remaining_ = remaining;
+    stalled_ = 0;
+    return false;
+  }
+  if (++stalled_ < config_.stuck_steps) return false;
+  stalled_ = 0;
+  // The plan point kAhead along the path from the robot's nearest point.
+  std::size_t k = nearest;
+  while (k + 1 < path_points_.size() && remaining_[nearest] - remaining_[k] < kAhead) ++k;
+  const Vec2 centre = path_points_[k];
+  const double near2 = config_.free_near * config_.free_near;
+  const int reach = static_cast<int>(std::ceil(kBlock / cell_));
+  const int c0 = node_of(centre) % columns_, r0 = node_of(centre) / columns_;
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const int c = c0 + dc, r = r0 + dr;
+      if (c < 0 || c >= columns_ || r < 0 || r >= rows_) continue;
+      const Vec2 p = position(r * columns_ + c);
+      if (norm(p - centre) > kBlock) continue;
+      const Vec2 to_robot = p - robot, to_goal = p - goal_;
+      if (to_robot.x * to_robot.x + to_robot.y * to_robot.y <= near2 ||
+          to_goal.x * to_goal.x + to_goal.y * to_goal.y <= near2) {
+        continue;
+      }
+      mark(r * columns_ + c);
+    }
+  }
+  return true;
 }
 
 }  // namespace sacnav

@@ -256,7 +256,10 @@ int NavEnv::scan_hits() {
 
 int NavEnv::update_explored_plan() {
   const int hits = scan_hits();
-  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits)) return hits;
+  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits) &&
+      !explored_->watch({state_.pose.x, state_.pose.y})) {
+    return hits;
+  }
   if (explored_->plan({state_.pose.x, state_.pose.y}, explored_path_)) {
     plan_.set_plan(explored_path_);
   } else {

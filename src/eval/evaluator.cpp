@@ -42,6 +42,10 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
     }
     previous_step = step;
   }
+  if (config.plan_stuck_steps < 0 || config.plan_stuck_steps > 100000) {
+    fail("plan_stuck_steps", std::to_string(config.plan_stuck_steps),
+         "must be in [0, 100000] steps (0: off)");
+  }
   if (!(config.plan_lookahead > 0.0 && config.plan_lookahead <= 10.0)) {
     fail("plan_lookahead", std::to_string(config.plan_lookahead), "must be in (0, 10] m");
   }
@@ -224,6 +228,7 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
           explored.narrow = !config.plan_narrow_clearance.empty()
                                 ? config.plan_narrow_clearance.back()
                                 : std::min(explored.narrow, config.plan_clearance);
+          explored.stuck_steps = config.plan_stuck_steps;
           e.set_explored_plan(explored, config.plan_lookahead, config.plan_min_lookahead,
                               config.plan_sight_margin);
           return;

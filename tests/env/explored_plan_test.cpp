@@ -145,6 +145,41 @@ TEST(ExploredPlanner, ValidationNamesTheKeyAndTheValue) {
   c = {};
   c.free_near = std::nan("");
   EXPECT_NE(message(c).find("explored/free_near"), std::string::npos);
+  c = {};
+  c.stuck_steps = -1;
+  EXPECT_NE(message(c).find("explored/stuck_steps"), std::string::npos);
+}
+
+// The progress watch: a robot that makes no progress along its plan for stuck_steps steps gets the
+// passage 0.3 m ahead closed and a new plan around it; progress resets the count; off by default.
+TEST(ExploredPlanner, WatchClosesThePassageAheadOfARobotThatMakesNoProgress) {
+  ExploredPlanner off(6.0, 4.0, 0.105);
+  off.reset({2.0, 0.0});
+  std::vector<Vec2> path;
+  ASSERT_TRUE(off.plan({-2.0, 0.0}, path));
+  for (int k = 0; k < 200; ++k) EXPECT_FALSE(off.watch({-2.0, 0.0}));
+
+  ExploredPlanConfig c;
+  c.stuck_steps = 20;
+  ExploredPlanner planner(6.0, 4.0, 0.105, c);
+  planner.reset({2.0, 0.0});
+  EXPECT_FALSE(planner.watch({-2.0, 0.0}));  // no plan yet
+  ASSERT_TRUE(planner.plan({-2.0, 0.0}, path));
+  // Progress: the robot drives along the plan, 6 cm per step, for 20 steps.
+  for (int k = 0; k < 20; ++k) EXPECT_FALSE(planner.watch({-2.0 + 0.06 * k, 0.0})) << k;
+  // Then it stands: the 20th call without progress closes the plan ahead.
+  const Vec2 stand{-2.0 + 0.06 * 19, 0.0};
+  for (int k = 0; k < 19; ++k) EXPECT_FALSE(planner.watch(stand)) << k;
+  const int marked = planner.marked_cells();
+  EXPECT_TRUE(planner.watch(stand));
+  EXPECT_GT(planner.marked_cells(), marked);
+  ASSERT_TRUE(planner.plan(stand, path));
+  // The new plan keeps the robot disc plus the clearance from the closed disc 0.3 m ahead.
+  const Vec2 closed{stand.x + 0.3, 0.0};
+  double nearest_to_closed = 1e9;
+  for (const Vec2& p : path) nearest_to_closed = std::min(nearest_to_closed, norm(p - closed));
+  EXPECT_GT(nearest_to_closed, 0.1 + 0.105);
+  EXPECT_GT(path_length(path), 1e-3 + norm(Vec2{2.0, 0.0} - stand));
 }
 
 // NavEnv with an explored plan: from u_shape's fixed start the first plan is straight into the U;

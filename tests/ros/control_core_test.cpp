@@ -520,6 +520,33 @@ TEST(ControlCoreExplored, ANewlySeenObstacleOnThePlanMakesANewPlan) {
   EXPECT_GT(widest, 0.6);
 }
 
+// explored/stuck_steps: scans without progress along the plan (the robot stands) make a new plan
+// around the passage ahead; without it the same scans never do.
+TEST(ControlCoreExplored, ARobotWithoutProgressGetsANewPlanWithStuckSteps) {
+  const std::vector<float> open(360, std::numeric_limits<float>::infinity());
+  for (int stuck : {0, 5}) {
+    PlannerNodeConfig config = explored_config();
+    config.explored.stuck_steps = stuck;
+    RecordingPolicy policy;
+    ControlCore core(config, policy);
+    core.on_odom({0.0, 0.0, 0.0}, 0.0);
+    core.set_goal({3.0, 0.0});
+    for (int k = 0; k < 13; ++k) {
+      ASSERT_EQ(core.on_scan(full_circle_scan(open), 0.0, 0.1 * k), ScanCheck::kOk);
+    }
+    double widest = 0.0;
+    for (const Vec2& p : core.plan().points()) widest = std::max(widest, std::abs(p.y));
+    if (stuck == 0) {
+      EXPECT_EQ(core.explored_plans(), 1);
+      EXPECT_LT(widest, 0.05);
+    } else {
+      // The first plan; the next scan sets the progress mark, 5 more without progress replan.
+      EXPECT_EQ(core.explored_plans(), 3);
+      EXPECT_GT(widest, 0.1);
+    }
+  }
+}
+
 TEST(ControlCoreExplored, BadSettingsAndGoalsAreRefusedNamingTheParameter) {
   const auto message = [](void (*edit)(PlannerNodeConfig&)) {
     PlannerNodeConfig c = explored_config();

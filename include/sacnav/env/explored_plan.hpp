@@ -22,17 +22,21 @@ struct ExploredPlanConfig {
   double clearance{0.1};   ///< metres beyond the robot radius the plan keeps where it can
   double narrow{0.02};     ///< metres kept where `clearance` finds no path (narrow passages)
   double free_near{0.25};  ///< metres around the robot and the goal passable whatever is marked
+  /// Steps without progress along the plan after which watch() closes the passage ahead (0: off).
+  int stuck_steps{0};
 
   void visit(FieldVisitor& v) {
     v.field("cell", cell, "m");
     v.field("clearance", clearance, "m");
     v.field("narrow", narrow, "m");
     v.field("free_near", free_near, "m");
+    v.field("stuck_steps", stuck_steps, "steps (0 = off)");
   }
 };
 
 /// Throws InputError naming `source`, `prefix` + the key and the value for an unusable setting:
-/// cell in (0, 1] m, 0 <= narrow <= clearance <= 10 m, free_near in [0, 10] m.
+/// cell in (0, 1] m, 0 <= narrow <= clearance <= 10 m, free_near in [0, 10] m, stuck_steps in
+/// [0, 100000].
 void validate_explored_plan_config(const ExploredPlanConfig& config, const std::string& source,
                                    const std::string& prefix);
 
@@ -55,6 +59,15 @@ class ExploredPlanner {
   /// with `clearance` where a path has it, else `narrow`. False (and `path` empty) if neither
   /// finds one. Becomes the current plan that observe() checks.
   bool plan(Vec2 from, std::vector<Vec2>& path);
+
+  /// Progress watch, once per control step with the robot's position (stuck_steps > 0): a
+  /// passage the map shows open can still be one the robot cannot drive through (barely wider
+  /// than the robot, or held by its shield), and no new mark then ever asks for another plan.
+  /// When the plan's remaining length from the robot has not dropped by 5 cm for stuck_steps
+  /// calls, the plan is taken as blocked 0.3 m ahead of the robot: a disc of 0.1 m there is
+  /// marked like a seen obstacle (outside free_near of the robot and the goal) and true is
+  /// returned (plan again). False otherwise, and always without a plan.
+  bool watch(Vec2 robot);
 
   /// True if this planner was made with these arguments (so a new episode can reuse it).
   bool made_for(double arena_width, double arena_height, double robot_radius,
@@ -87,6 +100,11 @@ class ExploredPlanner {
   int plans_{0};
   int since_failure_{0};  ///< observations since the last failed plan
   bool replan_{true};     ///< a mark blocked the current path since the last plan
+  // Progress watch: the current plan's points and the path length from each to the goal.
+  std::vector<Vec2> path_points_;
+  std::vector<double> remaining_;
+  double best_remaining_{0.0};
+  int stalled_{0};
   // A* buffers (reused).
   std::vector<double> cost_;
   std::vector<int> parent_;

@@ -35,6 +35,9 @@ struct EvalConfig {
   /// `narrow`). Empty: the planners' own (shortest: straight to the exact radius; explored:
   /// min(0.02, plan_clearance)).
   std::vector<double> plan_narrow_clearance;
+  /// explored: steps without progress along the plan after which the passage ahead is taken as
+  /// closed and the plan redone (ExploredPlanner::watch; 0: off).
+  int plan_stuck_steps{0};
   /// Metres; > 0: the lookahead scales with speed between this and plan_lookahead (NavEnv).
   double plan_min_lookahead{0.0};
   /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
@@ -55,6 +58,7 @@ struct EvalConfig {
     v.field("plan_clearance", plan_clearance, "m");
     v.field("plan_narrow_clearance", plan_narrow_clearance,
             "m, descending (empty = the planners' own)");
+    v.field("plan_stuck_steps", plan_stuck_steps, "steps (0 = off)");
     v.field("plan_min_lookahead", plan_min_lookahead, "m (0 = fixed lookahead)");
     v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
     v.section("shield", shield);
