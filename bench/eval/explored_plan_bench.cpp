@@ -30,7 +30,7 @@ void BM_ExploredPlan(benchmark::State& state) {
     const double cy = rng.uniform(-0.5 * height + 0.5, 0.5 * height - 0.5);
     const double r = rng.uniform(0.1, 0.3);
     for (int k = 0; k < 24; ++k) {
-      const double a = 2.0 * 3.14159265358979323846 * k / 24;
+      const double a = 2.0 * kPi * k / 24;
       x.push_back(cx + r * std::cos(a));
       y.push_back(cy + r * std::sin(a));
     }

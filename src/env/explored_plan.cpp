@@ -284,18 +284,16 @@ bool ExploredPlanner::watch(Vec2 robot) {
   std::size_t k = nearest;
   while (k + 1 < path_points_.size() && remaining_[nearest] - remaining_[k] < kAhead) ++k;
   const Vec2 centre = path_points_[k];
-  const double near2 = config_.free_near * config_.free_near;
   const int reach = static_cast<int>(std::ceil(kBlock / cell_));
-  const int c0 = node_of(centre) % columns_, r0 = node_of(centre) / columns_;
+  const int middle = node_of(centre);
+  const int c0 = middle % columns_, r0 = middle / columns_;
   for (int dr = -reach; dr <= reach; ++dr) {
     for (int dc = -reach; dc <= reach; ++dc) {
       const int c = c0 + dc, r = r0 + dr;
       if (c < 0 || c >= columns_ || r < 0 || r >= rows_) continue;
       const Vec2 p = position(r * columns_ + c);
-      if (norm(p - centre) > kBlock) continue;
-      const Vec2 to_robot = p - robot, to_goal = p - goal_;
-      if (to_robot.x * to_robot.x + to_robot.y * to_robot.y <= near2 ||
-          to_goal.x * to_goal.x + to_goal.y * to_goal.y <= near2) {
+      if (norm(p - centre) > kBlock || norm(p - robot) <= config_.free_near ||
+          norm(p - goal_) <= config_.free_near) {
         continue;
       }
       mark(r * columns_ + c);

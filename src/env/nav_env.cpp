@@ -256,8 +256,7 @@ int NavEnv::scan_hits() {
 
 int NavEnv::update_explored_plan() {
   const int hits = scan_hits();
-  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits) &&
-      !explored_->watch({state_.pose.x, state_.pose.y})) {
+  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits, {state_.pose.x, state_.pose.y})) {
     return hits;
   }
   if (explored_->plan({state_.pose.x, state_.pose.y}, explored_path_)) {

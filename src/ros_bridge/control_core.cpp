@@ -92,10 +92,7 @@ void ControlCore::update_explored() {
   const int hits = scan_hit_points(local, observation_.ranges.data(), sector_cos_.data(),
                                    sector_sin_.data(), static_cast<int>(observation_.ranges.size()),
                                    converter_.layout().range_cap, hit_x_.data(), hit_y_.data());
-  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits) &&
-      !explored_->watch({local.x, local.y})) {
-    return;
-  }
+  if (!explored_->observe(hit_x_.data(), hit_y_.data(), hits, {local.x, local.y})) return;
   if (explored_->plan({local.x, local.y}, explored_path_)) {
     for (Vec2& p : explored_path_) p = p + explored_origin_;
     plan_.set_plan(explored_path_);

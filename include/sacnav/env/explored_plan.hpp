@@ -54,6 +54,11 @@ class ExploredPlanner {
   /// Marks the hit points (world frame, metres) on the map. Returns true if a newly marked cell
   /// blocks the current plan's path (replan), or if there is no plan yet.
   bool observe(const double* x, const double* y, int n);
+  /// observe(), then, where that asks for no new plan, watch() at the robot's position: true when
+  /// the caller should plan again. What NavEnv and the ROS control core call on every scan.
+  bool observe(const double* x, const double* y, int n, Vec2 robot) {
+    return observe(x, y, n) || watch(robot);
+  }
 
   /// The shortest path on the map from `from` to the goal (metres, `from` first, the goal last),
   /// with `clearance` where a path has it, else `narrow`. False (and `path` empty) if neither

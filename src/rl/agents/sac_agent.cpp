@@ -65,6 +65,9 @@ struct SacAgent::Impl {
   // with the two-thread update the second half of the rows goes through act_many_second.
   Activations act_many, act_many_second;
   std::int64_t act_rows{0};
+  // act_batch splits `rows` over the two threads while rows / 2 <= act_split_half: the most rows
+  // whose product with the actor's largest layer stays within kActSplitWork multiply-adds.
+  std::int64_t act_split_half{0};
   std::vector<float> act_noise;
   std::int64_t target_rows;
   at::Tensor host_actor_in, host_critic_in, host_target_in, host_reward, host_terminal, host_weight,
@@ -113,6 +116,11 @@ struct SacAgent::Impl {
     target_rows = c.target_q_on_batch ? 2 * b : b;
     actor_act = Activations(actor.sizes, 2 * b, device);
     act1 = Activations(actor.sizes, 1, device);
+    std::int64_t largest = 0;
+    for (std::size_t l = 0; l + 1 < actor.sizes.size(); ++l) {
+      largest = std::max<std::int64_t>(largest, std::int64_t{actor.sizes[l]} * actor.sizes[l + 1]);
+    }
+    act_split_half = kActSplitWork / largest;
     for (int k = 0; k < 2; ++k) {
       critic_act[k] = Activations(critic.sizes, 2 * b, device, c.critic_layer_norm);
       target_act[k] = Activations(target.sizes, target_rows, device, c.critic_layer_norm);
@@ -587,11 +595,7 @@ struct SacAgent::Impl {
     // Two threads (the two-thread update's worker): rows [0, first) here, the rest on the worker
     // into its own buffers. A row's bits can then differ from the one-call forward's in the last
     // place (the products' kernels depend on the row count), never between runs.
-    std::int64_t largest = 0;
-    for (std::size_t l = 0; l + 1 < actor.sizes.size(); ++l) {
-      largest = std::max<std::int64_t>(largest, std::int64_t{actor.sizes[l]} * actor.sizes[l + 1]);
-    }
-    const bool split = rows >= kActSplitRows && (rows / 2) * largest <= kActSplitWork;
+    const bool split = rows >= kActSplitRows && rows / 2 <= act_split_half;
     nn::PairRunner* const p = split ? pair() : nullptr;
     const int first = p != nullptr ? rows / 2 : rows;
     const std::size_t width = static_cast<std::size_t>(obs_dim);
