@@ -9,7 +9,8 @@
 
 #include "sacnav/env/nav_env.hpp"
 #include "sacnav/sim/sim.hpp"
-#include "sacnav/worlds/generator.hpp"
+
+#include "dense_worlds.hpp"
 
 namespace sacnav {
 namespace {
@@ -29,28 +30,7 @@ Scenario load(int index, int beams) {
   return s;
 }
 
-/// Generated dense worlds: a default cellular world (BARN-style, ~300 circles) and a clutter world
-/// with ~300 mixed shapes. Generated once (the exact solvability check takes a few seconds).
-const Scenario& dense_world(int index) {
-  static const std::vector<Scenario> worlds = [] {
-    std::vector<Scenario> list;
-    GeneratorConfig c;
-    list.push_back(generate_world(c, 900000));
-    c.family = "clutter";
-    c.clutter.width = 10.0;
-    c.clutter.height = 6.0;
-    c.clutter.density = 0.2;
-    c.clutter.size_min = 0.06;
-    c.clutter.size_max = 0.16;
-    c.clutter.circle_weight = 0.6;
-    c.clutter.box_weight = 0.25;
-    c.clutter.convex_weight = 0.1;
-    c.clutter.concave_weight = 0.05;
-    list.push_back(generate_world(c, 900000));
-    return list;
-  }();
-  return worlds[static_cast<std::size_t>(index)];
-}
+using bench::dense_world;
 
 /// Steps the env with a fixed pseudo-random action sequence; episodes that end are reset (sampled
 /// start/goal so that the robot visits the whole scene rather than one corridor).

@@ -10,6 +10,8 @@
 #include "sacnav/experiment/paper_scenes.hpp"
 #include "sacnav/planners/planner_factory.hpp"
 
+#include "../dense_worlds.hpp"
+
 namespace sacnav {
 namespace {
 
@@ -59,9 +61,16 @@ void planner_act(benchmark::State& state, const std::string& name, int scene) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// The paper scenes, then the generated dense worlds (bench/dense_worlds.hpp).
+std::shared_ptr<const Scenario> load_any(int index) {
+  const int paper = static_cast<int>(scenes().size());
+  return index < paper ? load(index)
+                       : std::make_shared<const Scenario>(bench::dense_world(index - paper));
+}
+
 /// One shortest-path query from the scene's start to its goal, graph built once.
 void shortest_path_query(benchmark::State& state, int scene) {
-  const auto scenario = load(scene);
+  const auto scenario = load_any(scene);
   const ShortestPathGraph graph(*scenario, scenario->robot.radius);
   const Vec2 start{scenario->start.x, scenario->start.y};
   for (auto _ : state) {
@@ -73,7 +82,7 @@ void shortest_path_query(benchmark::State& state, int scene) {
 
 /// Building the graph (bitangents between every pair of circles).
 void shortest_path_build(benchmark::State& state, int scene) {
-  const auto scenario = load(scene);
+  const auto scenario = load_any(scene);
   for (auto _ : state) {
     const ShortestPathGraph graph(*scenario, scenario->robot.radius);
     benchmark::DoNotOptimize(graph.node_count());
@@ -87,6 +96,12 @@ const bool registered = [] {
       benchmark::RegisterBenchmark((std::string("BM_PlannerAct/") + name + "/" + scene).c_str(),
                                    [name, s](benchmark::State& st) { planner_act(st, name, s); });
     }
+  }
+  const int paper = static_cast<int>(scenes().size());
+  for (int s = 0; s < paper + bench::kDenseWorldCount; ++s) {
+    // Generated worlds by name only when run (generating them takes a moment).
+    const std::string scene = s < paper ? scenes()[std::size_t(s)]
+                                        : (s == paper ? "generated-cellular" : "generated-clutter");
     benchmark::RegisterBenchmark((std::string("BM_ShortestPathQuery/") + scene).c_str(),
                                  [s](benchmark::State& st) { shortest_path_query(st, s); });
     benchmark::RegisterBenchmark((std::string("BM_ShortestPathBuild/") + scene).c_str(),

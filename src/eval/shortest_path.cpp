@@ -78,6 +78,8 @@ ShortestPathGraph::ShortestPathGraph(const Scenario& scenario, double radius, do
     }
   }
 
+  build_grid(scenario);
+
   // Bitangents between every pair of circles that keep the robot free become graph edges.
   const int n = static_cast<int>(circles_.size());
   for (int i = 0; i < n; ++i) {
@@ -109,39 +111,121 @@ ShortestPathGraph::ShortestPathGraph(const Scenario& scenario, double radius, do
   }
 }
 
-double ShortestPathGraph::distance_to_obstacles(Vec2 p) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Circle& c : obstacle_circles_) best = std::min(best, norm(p - c.center) - c.radius);
-  for (const Polygon& polygon : obstacle_polygons_) {
-    if (point_in_polygon(p, polygon)) return 0.0;
-    best = std::min(best, point_polygon_boundary_distance(p, polygon));
+void ShortestPathGraph::build_grid(const Scenario& scenario) {
+  constexpr double kCell = 0.5;  // metres; coarser for arenas over 128 cells wide
+  constexpr int kMaxCells = 128;
+  const double pad = radius_ + 1e-6;  // beyond it no obstacle can block
+  grid_cell_ =
+      std::max({kCell, scenario.arena_width / kMaxCells, scenario.arena_height / kMaxCells});
+  grid_x0_ = -scenario.half_width() - pad;
+  grid_y0_ = -scenario.half_height() - pad;
+  grid_nx_ =
+      std::max(1, static_cast<int>(std::ceil((scenario.arena_width + 2.0 * pad) / grid_cell_)));
+  grid_ny_ =
+      std::max(1, static_cast<int>(std::ceil((scenario.arena_height + 2.0 * pad) / grid_cell_)));
+  // Each item's padded bounding box in cells, then a counting sort into the cells.
+  struct Box {
+    int item, i0, i1, j0, j1;
+  };
+  std::vector<Box> boxes;
+  auto add = [&](int item, double x0, double y0, double x1, double y1) {
+    boxes.push_back({item, cell_x(x0 - pad), cell_x(x1 + pad), cell_y(y0 - pad), cell_y(y1 + pad)});
+  };
+  for (std::size_t k = 0; k < obstacle_circles_.size(); ++k) {
+    const Circle& c = obstacle_circles_[k];
+    add(static_cast<int>(k), c.center.x - c.radius, c.center.y - c.radius, c.center.x + c.radius,
+        c.center.y + c.radius);
   }
-  return best;
-}
-
-double ShortestPathGraph::segment_distance_to_obstacles(Vec2 a, Vec2 b) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const Circle& c : obstacle_circles_) {
-    best = std::min(best, point_segment_distance(c.center, a, b) - c.radius);
+  for (std::size_t k = 0; k < obstacle_polygons_.size(); ++k) {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    for (const Vec2& p : obstacle_polygons_[k].points) {
+      x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+      y1 = std::max(y1, p.y);
+    }
+    add(-1 - static_cast<int>(k), x0, y0, x1, y1);
   }
-  for (const Polygon& polygon : obstacle_polygons_) {
-    if (point_in_polygon(a, polygon)) return 0.0;
-    const auto& pts = polygon.points;
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      const Vec2 c = pts[k];
-      const Vec2 d = pts[(k + 1) % pts.size()];
-      best = std::min(best, segment_segment_distance(a, b, c, d));
-      if (best <= 0.0) return 0.0;
+  grid_start_.assign(static_cast<std::size_t>(grid_nx_ * grid_ny_) + 1, 0);
+  for (const Box& b : boxes) {
+    for (int j = b.j0; j <= b.j1; ++j) {
+      for (int i = b.i0; i <= b.i1; ++i)
+        ++grid_start_[static_cast<std::size_t>(j * grid_nx_ + i) + 1];
     }
   }
-  return best;
+  for (std::size_t c = 1; c < grid_start_.size(); ++c) grid_start_[c] += grid_start_[c - 1];
+  grid_items_.resize(static_cast<std::size_t>(grid_start_.back()));
+  std::vector<int> fill(grid_start_.begin(), grid_start_.end() - 1);
+  for (const Box& b : boxes) {
+    for (int j = b.j0; j <= b.j1; ++j) {
+      for (int i = b.i0; i <= b.i1; ++i)
+        grid_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(j * grid_nx_ + i)]++)] =
+            b.item;
+    }
+  }
+}
+
+int ShortestPathGraph::cell_x(double x) const {
+  const double scaled = (x - grid_x0_) / grid_cell_;
+  if (!(scaled >= 0.0)) return 0;
+  return std::min(grid_nx_ - 1, static_cast<int>(scaled));
+}
+
+int ShortestPathGraph::cell_y(double y) const {
+  const double scaled = (y - grid_y0_) / grid_cell_;
+  if (!(scaled >= 0.0)) return 0;
+  return std::min(grid_ny_ - 1, static_cast<int>(scaled));
+}
+
+bool ShortestPathGraph::circle_blocks(int k, Vec2 a, Vec2 b) const {
+  const Circle& c = obstacle_circles_[static_cast<std::size_t>(k)];
+  return point_segment_distance(c.center, a, b) - c.radius < radius_ - kTolerance;
+}
+
+bool ShortestPathGraph::polygon_blocks(int k, Vec2 a, Vec2 b) const {
+  const Polygon& polygon = obstacle_polygons_[static_cast<std::size_t>(k)];
+  if (point_in_polygon(a, polygon)) return true;
+  const auto& pts = polygon.points;
+  for (std::size_t e = 0; e < pts.size(); ++e) {
+    if (segment_segment_distance(a, b, pts[e], pts[(e + 1) % pts.size()]) < radius_ - kTolerance)
+      return true;
+  }
+  return false;
+}
+
+bool ShortestPathGraph::point_blocked(Vec2 p) const {
+  const int cell = cell_y(p.y) * grid_nx_ + cell_x(p.x);
+  for (int k = grid_start_[cell]; k < grid_start_[cell + 1]; ++k) {
+    const int item = grid_items_[static_cast<std::size_t>(k)];
+    if (item >= 0 ? circle_blocks(item, p, p) : polygon_blocks(-1 - item, p, p)) return true;
+  }
+  return false;
+}
+
+bool ShortestPathGraph::segment_blocked(Vec2 a, Vec2 b) const {
+  // The cells the segment passes through (every cell of its bounding box whose centre is within
+  // half a diagonal of it); an obstacle is tested once per such cell that lists it.
+  const int i0 = cell_x(std::min(a.x, b.x)), i1 = cell_x(std::max(a.x, b.x));
+  const int j0 = cell_y(std::min(a.y, b.y)), j1 = cell_y(std::max(a.y, b.y));
+  const double reach = std::sqrt(0.5) * grid_cell_ + 1e-9;
+  for (int j = j0; j <= j1; ++j) {
+    for (int i = i0; i <= i1; ++i) {
+      const int cell = j * grid_nx_ + i;
+      if (grid_start_[cell] == grid_start_[cell + 1]) continue;
+      const Vec2 centre{grid_x0_ + (i + 0.5) * grid_cell_, grid_y0_ + (j + 0.5) * grid_cell_};
+      if ((i0 != i1 || j0 != j1) && point_segment_distance(centre, a, b) > reach) continue;
+      for (int k = grid_start_[cell]; k < grid_start_[cell + 1]; ++k) {
+        const int item = grid_items_[static_cast<std::size_t>(k)];
+        if (item >= 0 ? circle_blocks(item, a, b) : polygon_blocks(-1 - item, a, b)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 bool ShortestPathGraph::point_free(Vec2 p) const {
   if (std::abs(p.x) > half_width_ + kTolerance || std::abs(p.y) > half_height_ + kTolerance) {
     return false;
   }
-  return distance_to_obstacles(p) >= radius_ - kTolerance;
+  return !point_blocked(p);
 }
 
 bool ShortestPathGraph::segment_free(Vec2 a, Vec2 b) const {
@@ -151,7 +235,7 @@ bool ShortestPathGraph::segment_free(Vec2 a, Vec2 b) const {
       return false;
     }
   }
-  return segment_distance_to_obstacles(a, b) >= radius_ - kTolerance;
+  return !segment_blocked(a, b);
 }
 
 bool ShortestPathGraph::arc_free(const ArcCircle& circle, double from_angle, double sweep) const {

@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "sacnav/core/rng.hpp"
 
 namespace sacnav {
 namespace {
@@ -248,6 +251,82 @@ TEST(ShortestPath, PaperScenesAgreeWithAFineGridAndStayFree) {
       }
     }
   }
+}
+
+// The grid broad phase answers every collision query as the test against every obstacle does:
+// random points and segments, short and across the arena, in a dense field of circles and
+// rotated boxes (an obstacle the grid left out would show as a free answer that is not).
+TEST(ShortestPath, BroadPhaseAnswersAsEveryObstacleDoes) {
+  constexpr double kRadius = 0.105, kTolerance = 1e-7;
+  Rng rng(41);
+  std::string obstacles = "[";
+  std::vector<Circle> circles;
+  std::vector<Polygon> boxes;
+  for (int k = 0; k < 300; ++k) {
+    const double x = rng.uniform(-4.8, 4.8), y = rng.uniform(-2.8, 2.8);
+    if (k % 4 != 3) {
+      const double r = rng.uniform(0.05, 0.3);
+      circles.push_back({{x, y}, r});
+      obstacles += "{circle: {x: " + std::to_string(x) + ", y: " + std::to_string(y) +
+                   ", radius: " + std::to_string(r) + "}},";
+    } else {
+      const double w = rng.uniform(0.1, 1.5), h = rng.uniform(0.1, 0.6), yaw = rng.uniform(-3, 3);
+      obstacles += "{box: {x: " + std::to_string(x) + ", y: " + std::to_string(y) +
+                   ", width: " + std::to_string(w) + ", height: " + std::to_string(h) +
+                   ", yaw: " + std::to_string(yaw) + "}},";
+    }
+  }
+  obstacles.back() = ']';
+  const Scenario s = parse_scenario(
+      "name: t\narena: {width: 12.0, height: 6.0}\n"
+      "start: {x: -5.85, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 5.85, y: 0.0}\nobstacles: " +
+          obstacles + "\n",
+      "shortest_path_test");
+  circles.clear();
+  for (const Obstacle& o : s.obstacles) {
+    if (o.kind == Obstacle::Kind::kCircle) {
+      circles.push_back(o.circle);
+    } else {
+      boxes.push_back(o.polygon);
+    }
+  }
+  ASSERT_EQ(boxes.size(), 75u);
+  const ShortestPathGraph graph(s, kRadius);
+  // The reference: the smallest clearance over every obstacle, less the radius.
+  auto margin = [&](Vec2 a, Vec2 b) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Circle& c : circles)
+      best = std::min(best, point_segment_distance(c.center, a, b) - c.radius);
+    for (const Polygon& box : boxes) {
+      if (point_in_polygon(a, box) || point_in_polygon(b, box)) return -kRadius;
+      for (std::size_t e = 0; e < box.points.size(); ++e) {
+        const Vec2 c = box.points[e], d = box.points[(e + 1) % box.points.size()];
+        const double o1 = cross(b - a, c - a), o2 = cross(b - a, d - a);
+        const double o3 = cross(d - c, a - c), o4 = cross(d - c, b - c);
+        if (o1 * o2 < 0.0 && o3 * o4 < 0.0) return -kRadius;  // the segment crosses an edge
+        best = std::min({best, point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                         point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+      }
+    }
+    return best - (kRadius - kTolerance);
+  };
+  int free_answers = 0, blocked_answers = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 a{rng.uniform(-5.8, 5.8), rng.uniform(-2.8, 2.8)};
+    const double length = k % 2 == 0 ? rng.uniform(0.0, 0.6) : rng.uniform(0.0, 12.0);
+    const double angle = rng.uniform(-kPi, kPi);
+    Vec2 b = a + length * Vec2{std::cos(angle), std::sin(angle)};
+    b = {std::clamp(b.x, -5.8, 5.8), std::clamp(b.y, -2.8, 2.8)};
+    const double m = margin(a, b);
+    if (std::abs(m) < 1e-9) continue;  // too near the threshold to call
+    ASSERT_EQ(graph.segment_free(a, b), m > 0.0) << a.x << "," << a.y << " " << b.x << "," << b.y;
+    const double mp = margin(a, a);
+    if (std::abs(mp) >= 1e-9) ASSERT_EQ(graph.point_free(a), mp > 0.0) << a.x << "," << a.y;
+    (m > 0.0 ? free_answers : blocked_answers) += 1;
+  }
+  EXPECT_GT(free_answers, 2000);  // both answers are exercised
+  EXPECT_GT(blocked_answers, 2000);
 }
 
 }  // namespace

@@ -54,8 +54,14 @@ class ShortestPathGraph {
   void add_edge(int a, int b, double length, std::vector<std::vector<Edge>>& adjacency,
                 double sweep = 0.0) const;
   void add_arc_edges(std::vector<Node>& nodes, std::vector<std::vector<Edge>>& adjacency) const;
-  double distance_to_obstacles(Vec2 p) const;
-  double segment_distance_to_obstacles(Vec2 a, Vec2 b) const;
+  /// True if an obstacle lies nearer than the radius (less the tolerance) to p, or to a-b.
+  void build_grid(const Scenario& scenario);
+  bool point_blocked(Vec2 p) const;
+  bool segment_blocked(Vec2 a, Vec2 b) const;
+  bool circle_blocks(int k, Vec2 a, Vec2 b) const;
+  bool polygon_blocks(int k, Vec2 a, Vec2 b) const;
+  int cell_x(double x) const;
+  int cell_y(double y) const;
 
   double radius_{0.0};
   double half_width_{0.0};                  ///< metres, arena half width minus radius
@@ -63,7 +69,13 @@ class ShortestPathGraph {
   std::vector<Circle> obstacle_circles_;    ///< circles active at time, not inflated
   std::vector<Polygon> obstacle_polygons_;  ///< boxes and polygons active at time
   std::vector<ArcCircle> circles_;  ///< inflated circles and vertex circles the path may follow
-  std::vector<Node> nodes_;         ///< tangent points between circles
+  // Broad phase: a uniform grid over the arena; cell (i, j) lists every obstacle whose bounding
+  // box padded by the radius overlaps it (circles k >= 0, polygons as -1 - k), so a collision
+  // query visits only nearby obstacles and answers as the test against all of them does.
+  double grid_x0_{0.0}, grid_y0_{0.0}, grid_cell_{1.0};  ///< metres
+  int grid_nx_{1}, grid_ny_{1};
+  std::vector<int> grid_start_, grid_items_;  ///< cell c's items: [start[c], start[c + 1])
+  std::vector<Node> nodes_;                   ///< tangent points between circles
   std::vector<std::vector<Edge>> adjacency_;
 };
 
