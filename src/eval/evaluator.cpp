@@ -373,21 +373,11 @@ json summary(const EvalSummary& s) {
 }
 
 json config(const EvalConfig& c) {
-  return {{"fixed_episodes", c.fixed_episodes},
-          {"sampled_episodes", c.sampled_episodes},
-          {"seed", c.seed},
-          {"confidence", c.confidence},
-          {"bootstrap_resamples", c.bootstrap_resamples},
-          {"clearance_substeps", c.clearance_substeps},
-          {"record_trajectories", c.record_trajectories},
-          {"global_plan", c.global_plan},
-          {"plan_lookahead", c.plan_lookahead},
-          {"plan_clearance", c.plan_clearance},
-          {"plan_min_lookahead", c.plan_min_lookahead},
-          {"plan_sight_margin", c.plan_sight_margin},
-          {"shield", json::parse(config_to_json(c.shield))},
-          {"interval_mean", "percentile bootstrap of the mean"},
-          {"interval_rate", "Wilson score"}};
+  // Every field through the config's one visitor, so a new field cannot be left out.
+  json j = json::parse(config_to_json(c));
+  j["interval_mean"] = "percentile bootstrap of the mean";
+  j["interval_rate"] = "Wilson score";
+  return j;
 }
 
 json episodes(const std::vector<EpisodeRecord>& records) {

@@ -248,6 +248,22 @@ TEST(Evaluate, GlobalPlanExploredLeadsAPursuitAroundAWallItDiscovers) {
   EXPECT_EQ(j["config"]["global_plan"].get<std::string>(), "explored");
 }
 
+// eval.json describes its run with every field of the evaluation config (the plan's narrow steps
+// and progress watch included), and how its intervals were computed.
+TEST(Evaluate, EvalJsonRecordsEveryConfigField) {
+  EvalResult result;
+  result.config.plan_stuck_steps = 37;
+  result.config.plan_narrow_clearance = {0.05, 0.035};
+  result.config.shield.margin = 0.04;
+  const auto j = nlohmann::json::parse(eval_result_to_json(result));
+  EXPECT_EQ(j["config"]["plan_stuck_steps"].get<int>(), 37);
+  EXPECT_EQ(j["config"]["plan_narrow_clearance"].get<std::vector<double>>(),
+            (std::vector<double>{0.05, 0.035}));
+  EXPECT_DOUBLE_EQ(j["config"]["shield"]["margin"].get<double>(), 0.04);
+  EXPECT_EQ(j["config"]["interval_rate"].get<std::string>(), "Wilson score");
+  EXPECT_EQ(j["config"]["interval_mean"].get<std::string>(), "percentile bootstrap of the mean");
+}
+
 TEST(Evaluate, ShieldTurnsAWallCollisionIntoATimeoutAndCountsItsSteps) {
   const auto wall = scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 2.4}}]");
   StraightPolicy policy(0.34);
