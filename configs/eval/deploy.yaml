@@ -30,5 +30,9 @@ plan_narrow_clearance: [0.035]
 # progress along the plan close the passage 0.3 m ahead on the map and plan again (a passage the
 # map shows open that the shielded robot cannot drive through never asks for a new plan otherwise).
 # Validation only: cellular 283 -> 286 (50 steps) / 287 (100) of 320 goals, the 360 episodes
-# 351 -> 353 (SPL 0.864 -> 0.867). The known-map plan is not watched.
+# 351 -> 353 (SPL 0.864 -> 0.867).
+# Since 2026-12-24 (fifth session) the known-map plan (--global-plan shortest) is watched too: the
+# plan is made again from where the robot stands with the passages it failed to pass closed
+# (0.1 m discs). Validation, shortest: cellular 306 -> 306 of 320 (5 won, 5 lost; 200 steps: 306,
+# 3 / 3), the 360 episodes 355 -> 357 (2 won, none lost; 200 steps: the same).
 plan_stuck_steps: 100

@@ -112,9 +112,7 @@ void ExploredPlanner::reset(Vec2 goal) {
   }
   ++epoch_;
   path_tier_ = -1;
-  path_points_.clear();
-  remaining_.clear();
-  stalled_ = 0;
+  progress_.clear();
   marked_ = 0;
   plans_ = 0;
   since_failure_ = kRetryAfter;
@@ -242,48 +240,20 @@ bool ExploredPlanner::plan(Vec2 from, std::vector<Vec2>& path) {
       path.push_back(position(nodes_[k]));
     }
     path.push_back(goal_);
-    path_points_ = path;
-    remaining_.assign(path.size(), 0.0);
-    for (std::size_t k = path.size() - 1; k-- > 0;) {
-      remaining_[k] = remaining_[k + 1] + norm(path[k + 1] - path[k]);
-    }
-    best_remaining_ = std::numeric_limits<double>::infinity();
-    stalled_ = 0;
+    progress_.set_plan(path);
     return true;
   }
   path_tier_ = -1;
-  path_points_.clear();
-  remaining_.clear();
+  progress_.clear();
   since_failure_ = 0;
   return false;
 }
 
 bool ExploredPlanner::watch(Vec2 robot) {
-  constexpr double kProgress = 0.05;  // metres the remaining length must drop by
-  constexpr double kAhead = 0.3;      // metres along the plan to the closed passage
-  constexpr double kBlock = 0.1;      // radius of the disc marked there
-  if (config_.stuck_steps == 0 || path_tier_ < 0 || path_points_.size() < 2) return false;
-  std::size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < path_points_.size(); ++k) {
-    const double d = norm(path_points_[k] - robot);
-    if (d < best) {
-      best = d;
-      nearest = k;
-    }
-  }
-  const double remaining = best + remaining_[nearest];
-  if (remaining < best_remaining_ - kProgress) {
-    best_remaining_ = remaining;
-    stalled_ = 0;
-    return false;
-  }
-  if (++stalled_ < config_.stuck_steps) return false;
-  stalled_ = 0;
-  // The plan point kAhead along the path from the robot's nearest point.
-  std::size_t k = nearest;
-  while (k + 1 < path_points_.size() && remaining_[nearest] - remaining_[k] < kAhead) ++k;
-  const Vec2 centre = path_points_[k];
+  constexpr double kBlock = 0.1;  // radius of the disc marked on the passage ahead
+  if (config_.stuck_steps == 0 || path_tier_ < 0) return false;
+  Vec2 centre;
+  if (!progress_.stalled(robot, config_.stuck_steps, centre)) return false;
   const int reach = static_cast<int>(std::ceil(kBlock / cell_));
   const int middle = node_of(centre);
   const int c0 = middle % columns_, r0 = middle / columns_;

@@ -192,6 +192,8 @@ void NavEnv::sample_start_goal() {
 const Observation& NavEnv::reset() {
   plan_.clear();
   explored_active_ = false;
+  replan_ = nullptr;
+  replans_ = 0;
   // The distance field of this world (robot radius inflated), rebuilt only when the world changes.
   if (uses_field() && field_scenario_ != scenario_.get()) {
     field_ = std::make_unique<GeodesicField>(*scenario_, scenario_->robot.radius,
@@ -218,8 +220,22 @@ const Observation& NavEnv::reset() {
 void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
                              double min_lookahead, double sight_margin) {
   explored_active_ = false;
+  replan_ = nullptr;
   plan_.set_plan(points);
   follow_plan(lookahead, min_lookahead, sight_margin);
+}
+
+namespace {
+// Metres between the points the known-map progress watch measures from (its plans have long
+// straight segments; the nearest point is then within 2.5 cm of the nearest point of the path).
+constexpr double kWatchSpacing = 0.05;
+}  // namespace
+
+void NavEnv::watch_global_plan(int stuck_steps, Replanner replan) {
+  SACNAV_DEMAND(plan_.active() && !explored_active_);
+  plan_stuck_steps_ = stuck_steps;
+  replan_ = stuck_steps > 0 ? std::move(replan) : nullptr;
+  plan_progress_.set_plan(plan_.points(), kWatchSpacing);
 }
 
 void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_margin) {
@@ -244,6 +260,7 @@ void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahe
   }
   explored_->reset(goal_);
   explored_active_ = true;
+  replan_ = nullptr;
   follow_plan(lookahead, min_lookahead, sight_margin);
 }
 
@@ -298,6 +315,16 @@ void NavEnv::update_observation(int hits) {
 
 StepResult NavEnv::step(Action action) {
   sacnav::step(*scenario_, state_, action, rng_);
+  if (replan_) {
+    const Vec2 robot{state_.pose.x, state_.pose.y};
+    Vec2 ahead;
+    if (plan_progress_.stalled(robot, plan_stuck_steps_, ahead) &&
+        replan_(robot, ahead, replan_path_) && !replan_path_.empty()) {
+      plan_.set_plan(replan_path_);
+      plan_progress_.set_plan(plan_.points(), kWatchSpacing);
+      ++replans_;
+    }
+  }
   update_observation(explored_active_ ? update_explored_plan() : -1);
   encoder_.push(obs_, Action{state_.omega, state_.v});
   const RewardConfig& r = config_.reward;

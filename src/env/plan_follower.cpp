@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sacnav/core/error.hpp"
 
@@ -20,6 +21,59 @@ void PlanFollower::set_plan(const std::vector<Vec2>& points) {
   }
   progress_ = 0.0;
   segment_ = 0;
+}
+
+void ProgressWatch::set_plan(const std::vector<Vec2>& points, double spacing) {
+  if (spacing > 0.0) {
+    points_.clear();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (k > 0) {
+        const Vec2 a = points[k - 1], b = points[k];
+        const int pieces = static_cast<int>(std::ceil(norm(b - a) / spacing));
+        for (int q = 1; q < pieces; ++q) points_.push_back(a + (b - a) * (double(q) / pieces));
+      }
+      points_.push_back(points[k]);
+    }
+  } else {
+    points_ = points;
+  }
+  remaining_.assign(points_.size(), 0.0);
+  for (std::size_t k = points_.size() - 1; k-- > 0;) {
+    remaining_[k] = remaining_[k + 1] + norm(points_[k + 1] - points_[k]);
+  }
+  best_ = std::numeric_limits<double>::infinity();
+  count_ = 0;
+}
+
+void ProgressWatch::clear() {
+  points_.clear();
+  remaining_.clear();
+  count_ = 0;
+}
+
+bool ProgressWatch::stalled(Vec2 robot, int stuck_steps, Vec2& ahead) {
+  if (stuck_steps <= 0 || points_.size() < 2) return false;
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    const double d = norm(points_[k] - robot);
+    if (d < best) {
+      best = d;
+      nearest = k;
+    }
+  }
+  const double remaining = best + remaining_[nearest];
+  if (remaining < best_ - kProgress) {
+    best_ = remaining;
+    count_ = 0;
+    return false;
+  }
+  if (++count_ < stuck_steps) return false;
+  count_ = 0;
+  std::size_t k = nearest;
+  while (k + 1 < points_.size() && remaining_[nearest] - remaining_[k] < kAhead) ++k;
+  ahead = points_[k];
+  return true;
 }
 
 void PlanFollower::reserve(std::size_t points) {

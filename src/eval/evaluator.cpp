@@ -116,6 +116,11 @@ Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
     SACNAV_DEMAND(trajectory.steps() <= env.max_steps());
     observation = &env.observation();
   }
+  if (const ExploredPlanner* explored = env.explored_planner()) {
+    trajectory.plans = explored->plans();
+  } else if (env.plan().active()) {
+    trajectory.plans = 1 + env.replans();
+  }
   return trajectory;
 }
 
@@ -221,6 +226,7 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       record.seed = seeds.next_u64();
       // With --global-plan shortest the policy follows the exact shortest path of the world.
       ShortestPath plan;
+      std::vector<Circle> closed;  // passages the progress watch closed this episode
       auto follow_plan = [&](NavEnv& e) {
         if (config.global_plan == "explored") {
           ExploredPlanConfig explored;
@@ -235,10 +241,31 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
         }
         // The plan keeps plan_clearance beyond the robot radius where the world allows.
         plan = planner->plan({e.start().x, e.start().y}, e.goal());
-        if (plan.found) {
-          e.set_global_plan(plan.points, config.plan_lookahead, config.plan_min_lookahead,
-                            config.plan_sight_margin);
-        }
+        if (!plan.found) return;
+        e.set_global_plan(plan.points, config.plan_lookahead, config.plan_min_lookahead,
+                          config.plan_sight_margin);
+        if (config.plan_stuck_steps == 0) return;
+        // Progress watch: plan again from where the robot stands with the passages it failed
+        // to pass closed (0.1 m discs, as the explored map marks them); where that finds no
+        // path, with only the latest closed, else with none.
+        closed.clear();
+        e.watch_global_plan(config.plan_stuck_steps,
+                            [&](Vec2 robot, Vec2 ahead, std::vector<Vec2>& path) {
+                              constexpr double kClosed = 0.1;  // metres
+                              closed.push_back({ahead, kClosed});
+                              ShortestPath again = planner->plan(robot, e.goal(), closed, true);
+                              if (!again.found) {
+                                closed.assign(1, Circle{ahead, kClosed});
+                                again = planner->plan(robot, e.goal(), closed, true);
+                              }
+                              if (!again.found) {
+                                closed.clear();
+                                again = planner->plan(robot, e.goal(), {}, true);
+                              }
+                              if (!again.found) return false;
+                              path = std::move(again.points);
+                              return true;
+                            });
       };
       const bool planned = config.global_plan != "none";
       record.trajectory = run_episode(
@@ -330,7 +357,8 @@ json to_json(const EpisodeMetrics& m) {
           {"barn_score", m.barn_score},
           {"spl", m.spl},
           {"shield_steps", m.shield_steps},
-          {"shield_recoveries", m.shield_recoveries}};
+          {"shield_recoveries", m.shield_recoveries},
+          {"plans", m.plans}};
 }
 
 json to_json(const Trajectory& t) {

@@ -112,6 +112,7 @@ EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajector
   m.steps = trajectory.steps();
   m.shield_steps = trajectory.shield_steps;
   m.shield_recoveries = trajectory.shield_recoveries;
+  m.plans = trajectory.plans;
   m.path_length = trajectory_path_length(trajectory.poses);
   m.duration = trajectory.times.back();
 

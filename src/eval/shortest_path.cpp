@@ -175,18 +175,21 @@ int ShortestPathGraph::cell_y(double y) const {
   return std::min(grid_ny_ - 1, static_cast<int>(scaled));
 }
 
-bool ShortestPathGraph::circle_blocks(int k, Vec2 a, Vec2 b) const {
+bool ShortestPathGraph::circle_blocks(int k, Vec2 a, Vec2 b, bool depart) const {
   const Circle& c = obstacle_circles_[static_cast<std::size_t>(k)];
-  return point_segment_distance(c.center, a, b) - c.radius < radius_ - kTolerance;
+  double keep = radius_ - kTolerance;
+  if (depart) keep = std::min(keep, norm(a - c.center) - c.radius - kTolerance);
+  return point_segment_distance(c.center, a, b) - c.radius < keep;
 }
 
-bool ShortestPathGraph::polygon_blocks(int k, Vec2 a, Vec2 b) const {
+bool ShortestPathGraph::polygon_blocks(int k, Vec2 a, Vec2 b, bool depart) const {
   const Polygon& polygon = obstacle_polygons_[static_cast<std::size_t>(k)];
   if (point_in_polygon(a, polygon)) return true;
+  double keep = radius_ - kTolerance;
+  if (depart) keep = std::min(keep, point_polygon_boundary_distance(a, polygon) - kTolerance);
   const auto& pts = polygon.points;
   for (std::size_t e = 0; e < pts.size(); ++e) {
-    if (segment_segment_distance(a, b, pts[e], pts[(e + 1) % pts.size()]) < radius_ - kTolerance)
-      return true;
+    if (segment_segment_distance(a, b, pts[e], pts[(e + 1) % pts.size()]) < keep) return true;
   }
   return false;
 }
@@ -195,12 +198,13 @@ bool ShortestPathGraph::point_blocked(Vec2 p) const {
   const int cell = cell_y(p.y) * grid_nx_ + cell_x(p.x);
   for (int k = grid_start_[cell]; k < grid_start_[cell + 1]; ++k) {
     const int item = grid_items_[static_cast<std::size_t>(k)];
-    if (item >= 0 ? circle_blocks(item, p, p) : polygon_blocks(-1 - item, p, p)) return true;
+    if (item >= 0 ? circle_blocks(item, p, p, false) : polygon_blocks(-1 - item, p, p, false))
+      return true;
   }
   return false;
 }
 
-bool ShortestPathGraph::segment_blocked(Vec2 a, Vec2 b) const {
+bool ShortestPathGraph::segment_blocked(Vec2 a, Vec2 b, bool depart) const {
   // The cells the segment passes through (every cell of its bounding box whose centre is within
   // half a diagonal of it); an obstacle is tested once per such cell that lists it.
   const int i0 = cell_x(std::min(a.x, b.x)), i1 = cell_x(std::max(a.x, b.x));
@@ -214,7 +218,8 @@ bool ShortestPathGraph::segment_blocked(Vec2 a, Vec2 b) const {
       if ((i0 != i1 || j0 != j1) && point_segment_distance(centre, a, b) > reach) continue;
       for (int k = grid_start_[cell]; k < grid_start_[cell + 1]; ++k) {
         const int item = grid_items_[static_cast<std::size_t>(k)];
-        if (item >= 0 ? circle_blocks(item, a, b) : polygon_blocks(-1 - item, a, b)) return true;
+        if (item >= 0 ? circle_blocks(item, a, b, depart) : polygon_blocks(-1 - item, a, b, depart))
+          return true;
       }
     }
   }
@@ -228,14 +233,13 @@ bool ShortestPathGraph::point_free(Vec2 p) const {
   return !point_blocked(p);
 }
 
-bool ShortestPathGraph::segment_free(Vec2 a, Vec2 b) const {
+bool ShortestPathGraph::segment_free(Vec2 a, Vec2 b, bool depart) const {
   // The inner arena rectangle is convex: both ends inside keeps the whole segment inside.
-  for (Vec2 p : {a, b}) {
-    if (std::abs(p.x) > half_width_ + kTolerance || std::abs(p.y) > half_height_ + kTolerance) {
-      return false;
-    }
-  }
-  return !segment_blocked(a, b);
+  auto outside = [&](Vec2 p) {
+    return std::abs(p.x) > half_width_ + kTolerance || std::abs(p.y) > half_height_ + kTolerance;
+  };
+  if ((!depart && outside(a)) || outside(b)) return false;
+  return !segment_blocked(a, b, depart);
 }
 
 bool ShortestPathGraph::arc_free(const ArcCircle& circle, double from_angle, double sweep) const {
@@ -277,11 +281,49 @@ void ShortestPathGraph::add_arc_edges(std::vector<Node>& nodes,
   }
 }
 
-ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
+bool ShortestPathGraph::edge_open(const std::vector<Node>& nodes, int from, const Edge& edge,
+                                  const std::vector<Circle>& closed, bool departing) const {
+  const Node& a = nodes[static_cast<std::size_t>(from)];
+  const Node& b = nodes[static_cast<std::size_t>(edge.to)];
+  for (const Circle& disc : closed) {
+    double keep = disc.radius + radius_ - kTolerance;
+    if (departing) keep = std::min(keep, norm(a.point - disc.center) - kTolerance);
+    if (edge.sweep == 0.0) {
+      if (point_segment_distance(disc.center, a.point, b.point) < keep) return false;
+      continue;
+    }
+    // The arc: the nearest point is the one in the disc's direction if the arc passes it, else
+    // an end.
+    const ArcCircle& circle = circles_[static_cast<std::size_t>(a.circle)];
+    double along = wrap_angle(angle_of(circle.center, disc.center) - a.angle);
+    if (edge.sweep < 0.0) along = -along;
+    if (along < 0.0) along += kTwoPi;
+    const double nearest = along <= std::abs(edge.sweep)
+                               ? std::abs(norm(disc.center - circle.center) - circle.radius)
+                               : std::min(norm(disc.center - a.point), norm(disc.center - b.point));
+    if (nearest < keep) return false;
+  }
+  return true;
+}
+
+ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal, const std::vector<Circle>& closed_discs,
+                                     bool depart) const {
   ShortestPath result;
   result.length = std::numeric_limits<double>::infinity();
-  if (!point_free(start) || !point_free(goal)) return result;
-  if (segment_free(start, goal)) {
+  if ((!depart && !point_free(start)) || !point_free(goal)) return result;
+  // Closed discs holding the goal are ignored; those holding the start too, unless departing
+  // (the path then only has to leave them, as it leaves obstacles).
+  std::vector<Circle> closed;
+  for (const Circle& disc : closed_discs) {
+    const double keep = disc.radius + radius_;
+    if ((depart || norm(start - disc.center) >= keep) && norm(goal - disc.center) >= keep) {
+      closed.push_back(disc);
+    }
+  }
+  const int start_node = static_cast<int>(nodes_.size());
+  if (segment_free(start, goal, depart) &&
+      (closed.empty() || edge_open({Node{start, -1, 0.0}, Node{goal, -1, 0.0}}, 0,
+                                   Edge{1, 0.0, 0.0}, closed, depart))) {
     result.found = true;
     result.length = norm(goal - start);
     result.points = {start, goal};
@@ -291,7 +333,6 @@ ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
   // The query graph: the stored bitangents plus the tangents from start and goal.
   std::vector<Node> nodes = nodes_;
   std::vector<std::vector<Edge>> adjacency = adjacency_;
-  const int start_node = static_cast<int>(nodes.size());
   nodes.push_back({start, -1, 0.0});
   const int goal_node = static_cast<int>(nodes.size());
   nodes.push_back({goal, -1, 0.0});
@@ -301,12 +342,24 @@ ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
     for (int c = 0; c < static_cast<int>(circles_.size()); ++c) {
       const ArcCircle& circle = circles_[c];
       const double d = norm(p - circle.center);
-      if (d < circle.radius) continue;
+      if (d < circle.radius) {
+        // A departing start inside an inflated circle leaves it straight outward (nearer to no
+        // point of its obstacle on the way), then may follow it.
+        if (!(depart && endpoint == start_node) || d < kTolerance) continue;
+        const double angle = angle_of(circle.center, p);
+        const Vec2 t = on_circle(circle.center, circle.radius, angle);
+        if (!segment_free(p, t, true)) continue;
+        const int node = static_cast<int>(nodes.size());
+        nodes.push_back({t, c, angle});
+        adjacency.emplace_back();
+        add_edge(endpoint, node, circle.radius - d, adjacency);
+        continue;
+      }
       const double alpha = std::acos(std::min(1.0, circle.radius / d));
       const double base = angle_of(circle.center, p);
       for (double angle : {base + alpha, base - alpha}) {
         const Vec2 t = on_circle(circle.center, circle.radius, angle);
-        if (!segment_free(p, t)) continue;
+        if (!segment_free(p, t, depart && endpoint == start_node)) continue;
         const int node = static_cast<int>(nodes.size());
         nodes.push_back({t, c, wrap_angle(angle)});
         adjacency.emplace_back();
@@ -331,6 +384,8 @@ ShortestPath ShortestPathGraph::find(Vec2 start, Vec2 goal) const {
     if (dist > distance[node]) continue;
     if (node == goal_node) break;
     for (const Edge& edge : adjacency[node]) {
+      if (!closed.empty() && !edge_open(nodes, node, edge, closed, depart && node == start_node))
+        continue;
       const double candidate = dist + edge.length;
       if (candidate < distance[edge.to]) {
         distance[edge.to] = candidate;
@@ -377,11 +432,12 @@ GlobalPlanner::GlobalPlanner(const Scenario& scenario, double clearance, double 
   }
 }
 
-ShortestPath GlobalPlanner::plan(Vec2 start, Vec2 goal) const {
-  ShortestPath path = clear_.find(start, goal);
+ShortestPath GlobalPlanner::plan(Vec2 start, Vec2 goal, const std::vector<Circle>& closed,
+                                 bool depart) const {
+  ShortestPath path = clear_.find(start, goal, closed, depart);
   for (std::size_t k = 0; !path.found && k < narrow_.size(); ++k)
-    path = narrow_[k].find(start, goal);
-  if (!path.found) path = exact_.find(start, goal);
+    path = narrow_[k].find(start, goal, closed, depart);
+  if (!path.found) path = exact_.find(start, goal, closed, depart);
   return path;
 }
 

@@ -93,6 +93,72 @@ TEST(NavEnvPlan, SpeedScaledLookaheadAimsNearWhenSlow) {
   EXPECT_NEAR(env.observation().goal_distance, 0.5, 0.05);
 }
 
+TEST(ProgressWatch, StallsAfterStuckStepsWithoutFiveCentimetresAndPointsAhead) {
+  ProgressWatch watch;
+  Vec2 ahead;
+  EXPECT_FALSE(watch.stalled({0, 0}, 3, ahead));  // no plan
+  watch.set_plan({{0, 0}, {1, 0}, {2, 0}});
+  EXPECT_FALSE(watch.stalled({0.0, 0.0}, 3, ahead));   // the first call sets the best
+  EXPECT_FALSE(watch.stalled({0.04, 0.0}, 3, ahead));  // 4 cm: not progress
+  EXPECT_FALSE(watch.stalled({0.04, 0.0}, 3, ahead));
+  EXPECT_TRUE(watch.stalled({0.04, 0.0}, 3, ahead));  // the third call without progress
+  EXPECT_NEAR(ahead.x, 1.0, 1e-12);  // nearest point (0, 0), 0.3 m along: the next plan point
+  EXPECT_FALSE(watch.stalled({0.04, 0.0}, 3, ahead));  // the count restarts
+  EXPECT_FALSE(watch.stalled({1.0, 0.0}, 3, ahead));   // progress resets it
+  EXPECT_FALSE(watch.stalled({1.0, 0.0}, 3, ahead));
+  EXPECT_FALSE(watch.stalled({1.0, 0.0}, 0, ahead));  // 0 steps: off
+  watch.clear();
+  EXPECT_FALSE(watch.stalled({1.0, 0.0}, 1, ahead));
+  // A long straight plan: from its two ends alone a robot halfway along seems to gain nothing;
+  // with points every 5 cm it does, and the point ahead is 0.3 m along the line.
+  watch.set_plan({{0, 0}, {4, 0}});
+  EXPECT_FALSE(watch.stalled({0.0, 0.0}, 2, ahead));
+  EXPECT_FALSE(watch.stalled({1.0, 0.0}, 2, ahead));
+  EXPECT_TRUE(watch.stalled({1.5, 0.0}, 2, ahead));  // nearest point still the start
+  watch.set_plan({{0, 0}, {4, 0}}, 0.05);
+  EXPECT_FALSE(watch.stalled({0.0, 0.0}, 2, ahead));
+  EXPECT_FALSE(watch.stalled({1.0, 0.0}, 2, ahead));
+  EXPECT_FALSE(watch.stalled({1.5, 0.0}, 2, ahead));
+  EXPECT_FALSE(watch.stalled({1.5, 0.0}, 2, ahead));
+  EXPECT_TRUE(watch.stalled({1.5, 0.0}, 2, ahead));
+  EXPECT_NEAR(ahead.x, 1.8, 0.05 + 1e-9);  // the first point at least 0.3 m along
+}
+
+// The known-map progress watch: a robot that stands still asks for a new plan every stuck_steps
+// steps, from where it stands with the plan point 0.3 m ahead; the sub-goal follows the plan it
+// gets, and reset() turns the watch off.
+TEST(NavEnvPlan, WatchedPlanIsReplacedWhenTheRobotMakesNoProgress) {
+  const auto scenario = open_scene();
+  NavEnv env(scenario, EnvConfig{});
+  env.reset(0);
+  env.set_global_plan({{-1, 0}, {-0.5, 0}, {1, 0}}, 0.5);
+  int calls = 0;
+  Vec2 asked_robot, asked_ahead;
+  env.watch_global_plan(5, [&](Vec2 robot, Vec2 ahead, std::vector<Vec2>& path) {
+    ++calls;
+    asked_robot = robot;
+    asked_ahead = ahead;
+    path = {robot, {robot.x, 1.0}, {1.0, 1.0}, {1.0, 0.0}};  // a detour up
+    return true;
+  });
+  for (int k = 0; k < 5; ++k) env.step({0.0, 0.0});  // the first step sets the best, 4 more
+  EXPECT_EQ(calls, 0);
+  EXPECT_NEAR(env.observation().goal_angle, 0.0, 1e-9);  // still along the first plan
+  env.step({0.0, 0.0});
+  ASSERT_EQ(calls, 1);
+  EXPECT_EQ(env.replans(), 1);
+  EXPECT_NEAR(asked_robot.x, -1.0, 1e-12);
+  EXPECT_NEAR(asked_ahead.x, -0.7, 1e-9);                    // 0.3 m along the plan
+  EXPECT_NEAR(env.observation().goal_angle, kPi / 2, 1e-9);  // now up the detour
+  for (int k = 0; k < 6; ++k) env.step({0.0, 0.0});
+  EXPECT_EQ(calls, 2);  // the new plan is watched in turn
+  env.reset(0);
+  EXPECT_EQ(env.replans(), 0);
+  env.set_global_plan({{-1, 0}, {1, 0}}, 0.5);
+  for (int k = 0; k < 10; ++k) env.step({0.0, 0.0});
+  EXPECT_EQ(calls, 2);  // not watched without watch_global_plan
+}
+
 TEST(LineClearOfPoints, BlocksWithinTheClearanceAndAllowsAwayFromANearPoint) {
   const double x[] = {1.0};
   const double y[] = {0.1};

@@ -227,6 +227,40 @@ TEST(Evaluate, GlobalPlanShortestLeadsAPursuitOutOfAWall) {
   EXPECT_THROW(validate_eval_config(config, "eval.yaml"), InputError);
 }
 
+// A box appears in the gap the known-map plan uses (the map is of time 0): the shield holds the
+// pursuit in front of it until the timeout. With the progress watch (plan_stuck_steps) the plan
+// is made again from where the robot stands with that passage closed, through the other gap.
+TEST(Evaluate, GlobalPlanShortestProgressWatchFindsAnotherWayPastAnUnmappedBlock) {
+  const auto walls = scene(
+      "[{box: {x: 0.0, y: -1.125, width: 0.2, height: 1.75}},"
+      " {box: {x: 0.0, y: 0.725, width: 0.2, height: 0.95}},"
+      " {box: {x: 0.0, y: 0.0, width: 0.2, height: 0.5, yaw: 0.0, appear_at: 0.3}}]");
+  PursuitPolicy policy;
+  EvalConfig config;
+  config.sampled_episodes = 0;
+  config.global_plan = "shortest";
+  config.plan_lookahead = 0.25;
+  config.shield.enabled = true;
+  EnvConfig env;
+  env.max_steps = 600;
+  const EvalResult held = evaluate(walls, policy, env, config);
+  EXPECT_EQ(held.episodes[0].metrics.outcome, Outcome::kTimeout);
+  EXPECT_EQ(held.episodes[0].metrics.plans, 1);
+  config.plan_stuck_steps = 30;
+  validate_eval_config(config, "eval.yaml");
+  const EvalResult watched = evaluate(walls, policy, env, config);
+  const Trajectory& t = watched.episodes[0].trajectory;
+  EXPECT_EQ(watched.episodes[0].metrics.outcome, Outcome::kGoal)
+      << outcome_name(t.outcome) << " after " << t.steps() << " steps at " << t.poses.back().x
+      << ", " << t.poses.back().y;
+  EXPECT_GE(watched.episodes[0].metrics.plans, 2);
+  double highest = 0.0;
+  for (const Pose2& p : t.poses) highest = std::max(highest, p.y);
+  EXPECT_GT(highest, 1.2);  // through the top gap
+  const auto j = nlohmann::json::parse(eval_result_to_json(watched));
+  EXPECT_EQ(j["episodes"][0]["metrics"]["plans"].get<int>(), watched.episodes[0].metrics.plans);
+}
+
 // The explored plan knows nothing of the wall at first (its first plan is the straight line);
 // once the scan has shown the wall the plan goes around it, and the pursuit reaches the goal.
 TEST(Evaluate, GlobalPlanExploredLeadsAPursuitAroundAWallItDiscovers) {

@@ -253,6 +253,64 @@ TEST(ShortestPath, PaperScenesAgreeWithAFineGridAndStayFree) {
   }
 }
 
+// A wall with two gaps: the middle one on the straight line, a wide one near the top (y 1.2-2).
+// Closing the middle gap with a disc sends the path through the top one; a disc that holds the
+// start is ignored; every segment and arc of the path keeps the inflated disc off the closed one.
+TEST(ShortestPath, ClosedDiscsAreAvoidedForOneQuery) {
+  const Scenario s = scene(
+      "[{box: {x: 0.0, y: -1.125, width: 0.2, height: 1.75}},"
+      " {box: {x: 0.0, y: 0.725, width: 0.2, height: 0.95}}]");
+  const ShortestPathGraph graph(s, 0.105);
+  const Vec2 start{-1.0, 0.0}, goal{1.0, 0.0};
+  const ShortestPath open = graph.find(start, goal);
+  ASSERT_TRUE(open.found);
+  EXPECT_NEAR(crossing_y(open.points), 0.0, 0.2);
+  const std::vector<Circle> closed{{{0.0, 0.0}, 0.1}};
+  const ShortestPath around = graph.find(start, goal, closed);
+  ASSERT_TRUE(around.found);
+  EXPECT_GT(crossing_y(around.points), 1.2);
+  EXPECT_GT(around.length, open.length + 1.0);
+  for (std::size_t k = 1; k < around.points.size(); ++k) {
+    EXPECT_GE(point_segment_distance(closed[0].center, around.points[k - 1], around.points[k]),
+              0.1 + 0.105 - 1e-6);
+  }
+  // Arcs too: a disc beside a circle the path must wrap around.
+  const Scenario pillar = scene("[{circle: {x: 0.0, y: 0.0, radius: 0.3}}]");
+  const ShortestPathGraph wrap(pillar, 0.105);
+  const ShortestPath over = wrap.find(start, goal);
+  ASSERT_TRUE(over.found);
+  const double side = over.points[over.points.size() / 2].y;  // the side the path takes
+  const std::vector<Circle> on_arc{{{0.0, side > 0.0 ? 0.5 : -0.5}, 0.05}};
+  const ShortestPath under = wrap.find(start, goal, on_arc);
+  ASSERT_TRUE(under.found);
+  EXPECT_LT(under.points[under.points.size() / 2].y * side, 0.0);  // the other side
+  // A closed disc holding the start (or the goal) is ignored.
+  EXPECT_NEAR(graph.find(start, goal, {{{-1.0, 0.05}, 0.1}}).length, open.length, 1e-9);
+  // Closing every way leaves no path.
+  EXPECT_FALSE(graph.find(start, goal, {{{0.0, 0.0}, 0.1}, {{0.0, 1.6}, 0.3}}).found);
+}
+
+// A robot standing within the clearance of an obstacle (beside a gap it could not pass) still
+// gets the plan that keeps the clearance elsewhere when it plans with `depart`; without it the
+// clear graph refuses the start and the plan falls back to the exact radius.
+TEST(GlobalPlanner, DepartPlansFromAStartInsideTheClearance) {
+  const Scenario s = scene(
+      "[{box: {x: 0.0, y: -1.125, width: 0.2, height: 1.75}},"
+      " {box: {x: 0.0, y: 0.725, width: 0.2, height: 0.95}},"
+      " {circle: {x: -0.9, y: 0.35, radius: 0.1}}]");
+  const GlobalPlanner planner(s, 0.2);  // the middle gap (0.5 m) is too narrow for 0.2
+  const Vec2 beside{-0.9, 0.1};         // 0.15 m from the circle: inside radius + clearance
+  const ShortestPath exact = planner.plan(beside, {1.0, 0.0});
+  ASSERT_TRUE(exact.found);
+  EXPECT_LT(std::abs(crossing_y(exact.points)), 0.25);  // the exact radius takes the middle gap
+  const ShortestPath departed = planner.plan(beside, {1.0, 0.0}, {}, true);
+  ASSERT_TRUE(departed.found);
+  EXPECT_GT(crossing_y(departed.points), 1.2);  // the clear plan: the wide gap
+  // The first leg moves away from the circle it starts beside.
+  const Vec2 first = departed.points[1];
+  EXPECT_GE(point_segment_distance({-0.9, 0.35}, beside, first), 0.25 - 1e-6);
+}
+
 // The grid broad phase answers every collision query as the test against every obstacle does:
 // random points and segments, short and across the arena, in a dense field of circles and
 // rotated boxes (an obstacle the grid left out would show as a free answer that is not).

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sacnav/core/config.hpp"
+#include "sacnav/env/plan_follower.hpp"
 #include "sacnav/geom/vec2.hpp"
 
 namespace sacnav {
@@ -69,8 +70,8 @@ class ExploredPlanner {
   /// passage the map shows open can still be one the robot cannot drive through (barely wider
   /// than the robot, or held by its shield), and no new mark then ever asks for another plan.
   /// When the plan's remaining length from the robot has not dropped by 5 cm for stuck_steps
-  /// calls, the plan is taken as blocked 0.3 m ahead of the robot: a disc of 0.1 m there is
-  /// marked like a seen obstacle (outside free_near of the robot and the goal) and true is
+  /// calls (ProgressWatch), the plan is taken as blocked 0.3 m ahead of the robot: a disc of 0.1 m
+  /// there is marked like a seen obstacle (outside free_near of the robot and the goal) and true is
   /// returned (plan again). False otherwise, and always without a plan.
   bool watch(Vec2 robot);
 
@@ -103,13 +104,9 @@ class ExploredPlanner {
   Vec2 goal_;
   int marked_{0};
   int plans_{0};
-  int since_failure_{0};  ///< observations since the last failed plan
-  bool replan_{true};     ///< a mark blocked the current path since the last plan
-  // Progress watch: the current plan's points and the path length from each to the goal.
-  std::vector<Vec2> path_points_;
-  std::vector<double> remaining_;
-  double best_remaining_{0.0};
-  int stalled_{0};
+  int since_failure_{0};    ///< observations since the last failed plan
+  bool replan_{true};       ///< a mark blocked the current path since the last plan
+  ProgressWatch progress_;  ///< along the current plan (watch())
   // A* buffers (reused).
   std::vector<double> cost_;
   std::vector<int> parent_;

@@ -2,6 +2,7 @@
 // Gym-like navigation environment over the simulator: reset(seed) / step(action).
 // Observation (paper Eq. 6): the beam ranges, the angle from heading to goal, the goal distance.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -145,6 +146,18 @@ class NavEnv {
   /// radius from every hit point of the current scan; < 0: off.
   void set_global_plan(const std::vector<Vec2>& points, double lookahead,
                        double min_lookahead = 0.0, double sight_margin = -1.0);
+  /// Asked for a new plan (metres, `robot` first, goal last) from `robot` with the passage at
+  /// `ahead` taken as closed; false: keep the current plan.
+  using Replanner = std::function<bool(Vec2 robot, Vec2 ahead, std::vector<Vec2>& path)>;
+  /// Progress watch on the plan of set_global_plan (call right after it; stuck_steps > 0): when
+  /// the robot has not gained 5 cm on the plan for `stuck_steps` steps (ProgressWatch), `replan`
+  /// gets the robot's position and the plan point 0.3 m ahead of it, and the sub-goal follows the
+  /// plan it returns (watched in turn). What a robot on a known map does when its local planner
+  /// cannot pass a gap the map shows open (Nav2's progress checker, then a new plan).
+  /// reset(), set_global_plan and set_explored_plan turn it off.
+  void watch_global_plan(int stuck_steps, Replanner replan);
+  /// New plans the progress watch got this episode.
+  int replans() const { return replans_; }
   /// Follow a plan on what the robot has seen this episode (call right after reset()): an
   /// ExploredPlanner over the arena marks every scan's hit points and plans to the real goal with
   /// unseen space taken as free; whenever a newly seen obstacle blocks the plan it plans again from
@@ -206,6 +219,11 @@ class NavEnv {
   std::unique_ptr<ExploredPlanner> explored_;  ///< made by set_explored_plan, reused if it fits
   bool explored_active_{false};
   std::vector<Vec2> explored_path_;
+  ProgressWatch plan_progress_;  ///< watch_global_plan
+  Replanner replan_;
+  int plan_stuck_steps_{0};
+  int replans_{0};
+  std::vector<Vec2> replan_path_;
   double goal_distance_{0.0};
   EnvConfig config_;
   Rng rng_;

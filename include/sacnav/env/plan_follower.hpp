@@ -62,6 +62,34 @@ class PlanFollower {
   int segment_{0};
 };
 
+/// Progress along a plan, for a planner that plans again when the robot stops gaining on it (a
+/// passage the plan uses can be one the robot cannot drive through: barely wider than it, or held
+/// by its shield). Used by ExploredPlanner::watch and by NavEnv's known-map replanning.
+class ProgressWatch {
+ public:
+  static constexpr double kProgress = 0.05;  ///< metres the remaining length must drop by
+  static constexpr double kAhead = 0.3;      ///< metres along the plan to the passage taken closed
+
+  /// A new plan (metres, start first, goal last): the count restarts. The watch measures from
+  /// the nearest plan point; `spacing` > 0 (metres) adds points so that none is farther apart
+  /// (a plan of long straight segments), 0 keeps the points as given (a grid path).
+  void set_plan(const std::vector<Vec2>& points, double spacing = 0.0);
+  void clear();
+
+  /// Once per control step with the robot's position: true when the plan's remaining length from
+  /// it (the distance to the nearest plan point plus the path from there) has not dropped by
+  /// kProgress below its best for `stuck_steps` calls (the count then restarts); `ahead` is then
+  /// the plan point kAhead along the path from the nearest point. False without a plan of two
+  /// points or more, or with stuck_steps <= 0.
+  bool stalled(Vec2 robot, int stuck_steps, Vec2& ahead);
+
+ private:
+  std::vector<Vec2> points_;
+  std::vector<double> remaining_;  ///< metres of path from each point to the goal
+  double best_{0.0};
+  int count_{0};
+};
+
 /// The hit points of a scan read at `pose`: reading i along beam (beam_cos[i], beam_sin[i]) in
 /// the robot frame; readings at or beyond `range_max` (nothing hit) and non-finite ones are left
 /// out. Writes the world-frame points to x and y (room for n each); returns their count.

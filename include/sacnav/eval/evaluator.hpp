@@ -35,8 +35,9 @@ struct EvalConfig {
   /// `narrow`). Empty: the planners' own (shortest: straight to the exact radius; explored:
   /// min(0.02, plan_clearance)).
   std::vector<double> plan_narrow_clearance;
-  /// explored: steps without progress along the plan after which the passage ahead is taken as
-  /// closed and the plan redone (ExploredPlanner::watch; 0: off).
+  /// Steps without progress along the plan after which the passage ahead is taken as closed and
+  /// the plan redone from the robot's position (explored: ExploredPlanner::watch; shortest:
+  /// NavEnv::watch_global_plan, the passages closed as 0.1 m discs; 0: off).
   int plan_stuck_steps{0};
   /// Metres; > 0: the lookahead scales with speed between this and plan_lookahead (NavEnv).
   double plan_min_lookahead{0.0};

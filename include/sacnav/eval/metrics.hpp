@@ -23,6 +23,8 @@ struct Trajectory {
   int obstacle_count{0};
   int shield_steps{0};       ///< steps at which the safety shield lowered the policy's v
   int shield_recoveries{0};  ///< recoveries the shield started (shield.recovery_after)
+  /// Global plans the episode followed (--global-plan: 1 + those made again on the way; 0: none).
+  int plans{0};
 
   int steps() const { return static_cast<int>(actions.size()); }
 };
@@ -59,6 +61,7 @@ struct EpisodeMetrics {
   double spl{0.0};      ///< success * L* / max(path_length, L*), in [0, 1] (Anderson et al. 2018)
   int shield_steps{0};  ///< steps at which the safety shield lowered v (0 without a shield)
   int shield_recoveries{0};  ///< recoveries the shield started (0 without)
+  int plans{0};              ///< global plans followed (Trajectory::plans)
 };
 
 /// Length of the centre's path, metres. Each step is taken as a constant-curvature arc between

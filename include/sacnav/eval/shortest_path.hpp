@@ -25,10 +25,21 @@ class ShortestPathGraph {
   ShortestPathGraph(const Scenario& scenario, double radius, double time = 0.0);
 
   /// Shortest path between two points (metres). Either point in collision gives found = false.
-  ShortestPath find(Vec2 start, Vec2 goal) const;
+  /// `closed`: discs (metres) taken as further obstacles for this query only, e.g. passages the
+  /// robot failed to drive through; the path keeps the inflated disc off them along the graph's
+  /// edges (no tangents are added around them, so the path is the shortest that avoids them
+  /// among the graph's own). A disc that already holds the goal is ignored, one that holds the
+  /// start too unless `depart` (then the path has to leave it).
+  /// `depart`: the start may lie nearer than the radius to obstacles (a robot planning again from
+  /// where it stands, beside the gap it could not pass): a segment from it is free if it comes no
+  /// nearer to those than the start is and keeps the radius from all others.
+  ShortestPath find(Vec2 start, Vec2 goal, const std::vector<Circle>& closed = {},
+                    bool depart = false) const;
 
   /// True if the segment keeps the inflated disc off every obstacle and inside the arena.
-  bool segment_free(Vec2 a, Vec2 b) const;
+  /// `depart`: obstacles nearer than the radius to `a` only need the segment to come no nearer
+  /// to them, and `a` itself may lie outside the arena's inner rectangle.
+  bool segment_free(Vec2 a, Vec2 b, bool depart = false) const;
   /// True if the inflated disc at p is off every obstacle and inside the arena.
   bool point_free(Vec2 p) const;
 
@@ -51,15 +62,19 @@ class ShortestPathGraph {
     double radius{0.0};
   };
   bool arc_free(const ArcCircle& circle, double from_angle, double sweep) const;
+  /// False if the edge from `from` comes nearer than the radius to a disc of `closed`;
+  /// `departing`: no nearer to one than `from` already is, where that is nearer.
+  bool edge_open(const std::vector<Node>& nodes, int from, const Edge& edge,
+                 const std::vector<Circle>& closed, bool departing) const;
   void add_edge(int a, int b, double length, std::vector<std::vector<Edge>>& adjacency,
                 double sweep = 0.0) const;
   void add_arc_edges(std::vector<Node>& nodes, std::vector<std::vector<Edge>>& adjacency) const;
   /// True if an obstacle lies nearer than the radius (less the tolerance) to p, or to a-b.
   void build_grid(const Scenario& scenario);
   bool point_blocked(Vec2 p) const;
-  bool segment_blocked(Vec2 a, Vec2 b) const;
-  bool circle_blocks(int k, Vec2 a, Vec2 b) const;
-  bool polygon_blocks(int k, Vec2 a, Vec2 b) const;
+  bool segment_blocked(Vec2 a, Vec2 b, bool depart) const;
+  bool circle_blocks(int k, Vec2 a, Vec2 b, bool depart) const;
+  bool polygon_blocks(int k, Vec2 a, Vec2 b, bool depart) const;
   int cell_x(double x) const;
   int cell_y(double y) const;
 
@@ -92,8 +107,11 @@ class GlobalPlanner {
   /// `narrow` empty (default): no middle step; steps outside [0, clearance) are skipped.
   GlobalPlanner(const Scenario& scenario, double clearance, double time = 0.0,
                 const std::vector<double>& narrow = {});
-  /// found = false only if the goal is unreachable even at the exact radius.
-  ShortestPath plan(Vec2 start, Vec2 goal) const;
+  /// found = false only if the goal is unreachable even at the exact radius. `closed` and
+  /// `depart` as in ShortestPathGraph::find, for every step (with `depart` a robot standing
+  /// within the clearance of an obstacle still gets the plan that keeps it elsewhere).
+  ShortestPath plan(Vec2 start, Vec2 goal, const std::vector<Circle>& closed = {},
+                    bool depart = false) const;
 
  private:
   ShortestPathGraph clear_;
