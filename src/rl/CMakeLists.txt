@@ -11,6 +11,7 @@ endif()
 
 add_library(sacnav_rl
   nn/network.cpp
+  nn/head_math.cpp
   nn/learner_threads.cpp
   nn/pair_runner.cpp
   agents/agent.cpp
@@ -26,6 +27,9 @@ add_library(sacnav_rl
   train/trainer.cpp
 )
 add_library(sacnav::rl ALIAS sacnav_rl)
+# The SAC head's loop vectorizes only where float selects may become masks; no value changes
+# (no reassociation or contraction; nothing here reads the floating-point exception flags).
+set_source_files_properties(nn/head_math.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_include_directories(sacnav_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sacnav_rl PUBLIC sacnav::core sacnav::policy sacnav::replay sacnav::train_config
                       PRIVATE torch nlohmann_json::nlohmann_json $<BUILD_INTERFACE:sacnav_warnings>)

@@ -26,6 +26,11 @@ if(TARGET sacnav_rl)
                        "LD_LIBRARY_PATH=${SACNAV_OPENMP_BLAS_DIR};SACNAV_EXPECT_BLAS=openblas-openmp")
 endif()
 if(TARGET sacnav_rl)
+  sacnav_add_test(head_math_test
+    SOURCES ${CMAKE_CURRENT_LIST_DIR}/head_math_test.cpp
+    LIBS sacnav::rl)
+endif()
+if(TARGET sacnav_rl)
   sacnav_add_test(pair_runner_test
     SOURCES ${CMAKE_CURRENT_LIST_DIR}/pair_runner_test.cpp
     LIBS sacnav::rl)

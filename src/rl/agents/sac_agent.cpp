@@ -18,6 +18,7 @@
 
 #include "rl/agents/sac_agent_testing.hpp"
 #include "rl/binary_io.hpp"
+#include "rl/nn/head_math.hpp"
 #include "rl/nn/network.hpp"
 #include "rl/nn/pair_runner.hpp"
 
@@ -76,7 +77,7 @@ struct SacAgent::Impl {
   at::Tensor action_grad;  // dL/da for the actor rows, [B, A]
   // The fused CPU update's per-row values: actions, standard deviations, log-probabilities of
   // the 2B actor rows, and the targets y.
-  std::vector<float> head_action, head_std, head_log_prob, head_target;
+  std::vector<float> head_action, head_std, head_term, head_log_prob, head_target;
   // Two-thread update (nn::pair_threads()): the worker, made at the first such update, and the
   // second critic's dL_pi/da (summed after the join, so the two critics never write one buffer).
   std::unique_ptr<nn::PairRunner> pair_runner;
@@ -158,6 +159,7 @@ struct SacAgent::Impl {
     }
     head_action.assign(static_cast<std::size_t>(2 * b * ad), 0.0f);
     head_std.assign(head_action.size(), 0.0f);
+    head_term.assign(head_action.size(), 0.0f);
     head_log_prob.assign(static_cast<std::size_t>(2 * b), 0.0f);
     head_target.assign(static_cast<std::size_t>(b), 0.0f);
     action_grad_second.assign(static_cast<std::size_t>(b * ad), 0.0f);
@@ -274,7 +276,6 @@ struct SacAgent::Impl {
     const float lo = static_cast<float>(config.log_std_min);
     const float hi = static_cast<float>(config.log_std_max);
     const float gamma = static_cast<float>(config.gamma);
-    const float log2 = static_cast<float>(std::log(2.0));
     const float log_norm = static_cast<float>(0.5 * std::log(kTwoPiConst) * A);
     const float inv_b = static_cast<float>(1.0 / B);
 
@@ -294,23 +295,19 @@ struct SacAgent::Impl {
     const float* out = actor_act.h.back().data_ptr<float>();
     float* target_in = target_act[0].h[0].data_ptr<float>();
     float* critic_in = critic_act[0].h[0].data_ptr<float>();
+    // The head over all 2B x A values (nn::squashed_gaussian_head, vectorized), then the
+    // per-row sums in the order of j.
+    float* action = head_action.data();
+    float* terms_out = head_term.data();
+    nn::squashed_gaussian_head(2 * B, A, out, e, lo, hi, action, head_std.data(), terms_out);
     for (int r = 0; r < 2 * B; ++r) {
-      const float* o = out + static_cast<std::size_t>(r) * 2 * A;
       float* dst = r < B ? target_in + static_cast<std::size_t>(r) * in + O
                          : critic_in + static_cast<std::size_t>(r) * in + O;
       float log_prob = 0.0f;
       for (int j = 0; j < A; ++j) {
         const std::size_t k = static_cast<std::size_t>(r) * A + j;
-        const float log_std = std::min(std::max(o[A + j], lo), hi);
-        const float sd = std::exp(log_std);
-        const float u = o[j] + sd * e[k];
-        const float a = std::tanh(u);
-        const float x = -2.0f * u;  // softplus(x) = max(x, 0) + log1p(exp(-|x|))
-        const float softplus = std::max(x, 0.0f) + std::log1p(std::exp(-std::abs(x)));
-        log_prob += -0.5f * e[k] * e[k] - log_std - 2.0f * (log2 - u - softplus);
-        head_action[k] = a;
-        head_std[k] = sd;
-        dst[j] = a;
+        log_prob += terms_out[k];
+        dst[j] = action[k];
       }
       head_log_prob[static_cast<std::size_t>(r)] = log_prob - log_norm;
     }
