@@ -9,7 +9,8 @@
 # The generalist planner (issue 11): SAC on a distribution of generated worlds with sampled
 # start/goal pairs, geodesic reward shaping and the generalist observation (36 sectors over
 # 360 deg, 3 stacked scans, previous command, arena-free goal distance). Training worlds: the
-# mixed family, generator seeds 1-400 (made at the start of the run, ~3 min); validation and test
+# mixed family, generator seeds 1-400 (made at the start of the run, ~10 s; ~3 min before the
+# shortest-path graph's broad phase of 2026-12-24); validation and test
 # worlds use seeds >= 500000 and are never drawn here (validate_train_config refuses >= 100000).
 #   sacnav train --config configs/generalist.yaml --seed 1 --out runs/generalist/sac/seed-1
 algo: sac

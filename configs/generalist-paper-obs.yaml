@@ -1,7 +1,8 @@
 # The generalist planner with the paper's observation (issue 11, models/generalist-paper-obs.sacnav):
 # everything as configs/generalist.yaml (SAC, generated worlds, sampled pairs, geodesic reward)
 # but the paper's observation, for the observation ablation of docs/GENERALIZATION.md. Worlds: the
-# mixed family, generator seeds 1-400 (made at the start of the run, ~3 min); validation and test
+# mixed family, generator seeds 1-400 (made at the start of the run, ~10 s; ~3 min before the
+# shortest-path graph's broad phase of 2026-12-24); validation and test
 # worlds use seeds >= 500000 and are never drawn here (validate_train_config refuses >= 100000).
 #   sacnav train --config configs/generalist-paper-obs.yaml --seed 1 --out runs/generalist-paper-obs/sac/seed-1
 algo: sac
