@@ -405,8 +405,10 @@ void add_eval_commands(CLI::App& app) {
       eval->add_option("--global-plan", args->eval.global_plan,
                        "none; shortest: drive toward a sub-goal on the world's exact shortest "
                        "path (a global planner on a known map); explored: on a plan over what "
-                       "the scans have shown so far, replanned when blocked (no prior map)")
-          ->check(CLI::IsMember({"none", "shortest", "explored"}))
+                       "the scans have shown so far, replanned when blocked (no prior map); "
+                       "mapped: the same on a map that starts with the world's static "
+                       "obstacles")
+          ->check(CLI::IsMember(global_plan_modes()))
           ->capture_default_str();
   args->lookahead_option =
       eval->add_option("--plan-lookahead", args->eval.plan_lookahead,

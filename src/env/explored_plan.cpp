@@ -249,6 +249,34 @@ bool ExploredPlanner::plan(Vec2 from, std::vector<Vec2>& path) {
   return false;
 }
 
+void ExploredPlanner::mark_static(const Scenario& scenario) {
+  constexpr double kSpacing = 0.025;  // metres between outline points, half a cell
+  std::vector<double> x, y;
+  auto add_segment = [&](Vec2 a, Vec2 b) {
+    const int n = std::max(1, static_cast<int>(std::ceil(norm(b - a) / kSpacing)));
+    for (int k = 0; k < n; ++k) {
+      x.push_back(a.x + (b.x - a.x) * k / n);
+      y.push_back(a.y + (b.y - a.y) * k / n);
+    }
+  };
+  for (const Obstacle& o : scenario.obstacles) {
+    if (o.moving() || !o.active_at(0.0)) continue;
+    if (o.kind == Obstacle::Kind::kCircle) {
+      const Circle& c = o.circle;
+      const int n = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * c.radius / kSpacing)));
+      for (int k = 0; k < n; ++k) {
+        const double angle = 2.0 * kPi * k / n;
+        x.push_back(c.center.x + c.radius * std::cos(angle));
+        y.push_back(c.center.y + c.radius * std::sin(angle));
+      }
+    } else {
+      const auto& p = o.polygon.points;
+      for (std::size_t e = 0; e < p.size(); ++e) add_segment(p[e], p[(e + 1) % p.size()]);
+    }
+  }
+  observe(x.data(), y.data(), static_cast<int>(x.size()));
+}
+
 bool ExploredPlanner::watch(Vec2 robot) {
   constexpr double kBlock = 0.1;  // radius of the disc marked on the passage ahead
   if (config_.stuck_steps == 0 || path_tier_ < 0) return false;

@@ -252,13 +252,14 @@ void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_ma
 }
 
 void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
-                               double min_lookahead, double sight_margin) {
+                               double min_lookahead, double sight_margin, bool known_static_map) {
   const Scenario& s = *scenario_;
   if (!explored_ || !explored_->made_for(s.arena_width, s.arena_height, s.robot.radius, planner)) {
     explored_ =
         std::make_unique<ExploredPlanner>(s.arena_width, s.arena_height, s.robot.radius, planner);
   }
   explored_->reset(goal_);
+  if (known_static_map) explored_->mark_static(s);
   explored_active_ = true;
   replan_ = nullptr;
   follow_plan(lookahead, min_lookahead, sight_margin);

@@ -1,5 +1,6 @@
 #include "sacnav/eval/evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -26,9 +27,9 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   if (config.fixed_episodes + config.sampled_episodes == 0) {
     fail("fixed_episodes", "0", "no episodes to run (fixed_episodes + sampled_episodes = 0)");
   }
-  if (config.global_plan != "none" && config.global_plan != "shortest" &&
-      config.global_plan != "explored") {
-    fail("global_plan", config.global_plan, "must be none, shortest or explored");
+  const auto& modes = global_plan_modes();
+  if (std::find(modes.begin(), modes.end(), config.global_plan) == modes.end()) {
+    fail("global_plan", config.global_plan, "must be none, shortest, explored or mapped");
   }
   if (!(config.plan_clearance >= 0.0 && config.plan_clearance <= 1.0)) {
     fail("plan_clearance", std::to_string(config.plan_clearance), "must be in [0, 1] m");
@@ -67,6 +68,11 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
     fail("plan_sight_margin", std::to_string(config.plan_sight_margin),
          "must be at most 1 m (negative: off)");
   }
+}
+
+const std::vector<std::string>& global_plan_modes() {
+  static const std::vector<std::string> modes{"none", "shortest", "explored", "mapped"};
+  return modes;
 }
 
 Trajectory run_episode(NavEnv& env, Policy& policy, std::uint64_t seed,
@@ -228,7 +234,7 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       ShortestPath plan;
       std::vector<Circle> closed;  // passages the progress watch closed this episode
       auto follow_plan = [&](NavEnv& e) {
-        if (config.global_plan == "explored") {
+        if (config.global_plan == "explored" || config.global_plan == "mapped") {
           ExploredPlanConfig explored;
           explored.clearance = config.plan_clearance;
           explored.narrow = !config.plan_narrow_clearance.empty()
@@ -236,7 +242,7 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
                                 : std::min(explored.narrow, config.plan_clearance);
           explored.stuck_steps = config.plan_stuck_steps;
           e.set_explored_plan(explored, config.plan_lookahead, config.plan_min_lookahead,
-                              config.plan_sight_margin);
+                              config.plan_sight_margin, config.global_plan == "mapped");
           return;
         }
         // The plan keeps plan_clearance beyond the robot radius where the world allows.

@@ -72,6 +72,35 @@ TEST(ExploredPlanner, ASeenWallBlocksThePlanAndTheNewPlanKeepsTheClearance) {
   EXPECT_EQ(planner.marked_cells(), 1 + 1 + 41);
 }
 
+// mark_static: the static obstacles present at time 0 are on the map before any scan (the first
+// plan goes around the box); a moving obstacle and one that appears later are not.
+TEST(ExploredPlanner, MarkStaticPutsTheStaticWorldOnTheMap) {
+  const Scenario s = parse_scenario(
+      "name: t\narena: {width: 6.0, height: 4.0}\nstart: {x: -2.0, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 2.0, y: 0.0}\nobstacles:\n"
+      "  - box: {x: 0.0, y: 0.0, width: 0.2, height: 2.0}\n"
+      "  - circle: {x: 1.0, y: 1.5, radius: 0.2}\n"
+      "    motion: {type: linear, velocity: [0.3, 0.0]}\n"
+      "  - circle: {x: -1.0, y: -1.5, radius: 0.2, appear_at: 3.0}\n",
+      "explored_plan_test");
+  ExploredPlanner planner(6.0, 4.0, 0.105);
+  planner.reset({2.0, 0.0});
+  planner.mark_static(s);
+  // The box's outline: 2 x (2.0 + 0.2) m at 5 cm cells, about 88 cells.
+  EXPECT_GT(planner.marked_cells(), 80);
+  EXPECT_LT(planner.marked_cells(), 100);
+  std::vector<Vec2> path;
+  ASSERT_TRUE(planner.plan({-2.0, 0.0}, path));
+  EXPECT_GT(path_length(path), 4.5);  // around an end of the box
+  ExploredPlanner box_only(6.0, 4.0, 0.105);
+  box_only.reset({2.0, 0.0});
+  box_only.mark_static(parse_scenario(
+      "name: t\narena: {width: 6.0, height: 4.0}\nstart: {x: -2.0, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 2.0, y: 0.0}\nobstacles:\n  - box: {x: 0.0, y: 0.0, width: 0.2, height: 2.0}\n",
+      "explored_plan_test"));
+  EXPECT_EQ(box_only.marked_cells(), planner.marked_cells());  // the two circles add nothing
+}
+
 TEST(ExploredPlanner, NarrowPassageFallsBackToTheSmallerClearance) {
   // A wall across the whole arena with a 0.30 m gap: radius + 0.1 (0.41 m) does not fit, radius +
   // 0.02 (0.25 m) does.

@@ -282,6 +282,29 @@ TEST(Evaluate, GlobalPlanExploredLeadsAPursuitAroundAWallItDiscovers) {
   EXPECT_EQ(j["config"]["global_plan"].get<std::string>(), "explored");
 }
 
+// With the static map known (mapped) the first plan already goes around the wall: one plan and
+// the goal, where the explored plan found the wall on the way and planned again.
+TEST(Evaluate, GlobalPlanMappedKnowsTheWallFromTheStart) {
+  const auto wall = scene("[{box: {x: 0.0, y: 0.0, width: 0.2, height: 2.4}}]");
+  PursuitPolicy policy;
+  EvalConfig config;
+  config.sampled_episodes = 0;
+  config.plan_lookahead = 0.25;
+  EnvConfig env;
+  env.max_steps = 600;
+  config.global_plan = "explored";
+  const EvalResult explored = evaluate(wall, policy, env, config);
+  config.global_plan = "mapped";
+  validate_eval_config(config, "eval.yaml");
+  const EvalResult mapped = evaluate(wall, policy, env, config);
+  ASSERT_EQ(explored.episodes[0].metrics.outcome, Outcome::kGoal);
+  ASSERT_EQ(mapped.episodes[0].metrics.outcome, Outcome::kGoal);
+  EXPECT_GE(explored.episodes[0].metrics.plans, 2);
+  EXPECT_EQ(mapped.episodes[0].metrics.plans, 1);
+  config.global_plan = "map";
+  EXPECT_THROW(validate_eval_config(config, "eval.yaml"), InputError);
+}
+
 // eval.json describes its run with every field of the evaluation config (the plan's narrow steps
 // and progress watch included), and how its intervals were computed.
 TEST(Evaluate, EvalJsonRecordsEveryConfigField) {

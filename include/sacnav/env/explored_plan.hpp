@@ -15,6 +15,7 @@
 #include "sacnav/core/config.hpp"
 #include "sacnav/env/plan_follower.hpp"
 #include "sacnav/geom/vec2.hpp"
+#include "sacnav/sim/scenario.hpp"
 
 namespace sacnav {
 
@@ -60,6 +61,11 @@ class ExploredPlanner {
   bool observe(const double* x, const double* y, int n, Vec2 robot) {
     return observe(x, y, n) || watch(robot);
   }
+
+  /// Marks the outlines of the scenario's static obstacles present at time 0 (points every
+  /// 2.5 cm along circles and polygon edges) as if seen: the map of a robot that knows the static
+  /// world and still marks what its scans show (moving obstacles, changes). After reset().
+  void mark_static(const Scenario& scenario);
 
   /// The shortest path on the map from `from` to the goal (metres, `from` first, the goal last),
   /// with `clearance` where a path has it, else `narrow`. False (and `path` empty) if neither

@@ -164,8 +164,11 @@ class NavEnv {
   /// the robot's pose (no path: the observation shows the real goal until one is found). The
   /// sub-goal then follows the plan as with set_global_plan (same `lookahead`, `min_lookahead`,
   /// `sight_margin`). reset() turns it off.
+  /// `known_static_map`: the map starts with the scenario's static obstacles marked
+  /// (ExploredPlanner::mark_static; `--global-plan mapped`).
   void set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
-                         double min_lookahead = 0.0, double sight_margin = -1.0);
+                         double min_lookahead = 0.0, double sight_margin = -1.0,
+                         bool known_static_map = false);
   const PlanFollower& plan() const { return plan_; }
   /// The explored-map planner of this episode, or null (set_explored_plan).
   const ExploredPlanner* explored_planner() const {

@@ -16,6 +16,9 @@
 
 namespace sacnav {
 
+/// The --global-plan modes: none, shortest, explored, mapped (EvalConfig::global_plan).
+const std::vector<std::string>& global_plan_modes();
+
 struct EvalConfig {
   int fixed_episodes{1};     ///< episodes from the scenario's start and goal
   int sampled_episodes{20};  ///< episodes from sampled start/goal pairs (EnvConfig sampling)
@@ -26,7 +29,9 @@ struct EvalConfig {
   bool record_trajectories{true};  ///< keep poses/actions/times in the result (and eval.json)
   /// none; shortest: follow the world's exact shortest path (a global planner on a known map);
   /// explored: follow a plan on what the robot's scans have shown so far, unseen space taken as
-  /// free, planned again whenever a new obstacle blocks it (a robot without a prior map).
+  /// free, planned again whenever a new obstacle blocks it (a robot without a prior map);
+  /// mapped: the explored plan on a map that starts with the world's static obstacles (a robot
+  /// with a map of the static world that marks what its scans show, movers included).
   std::string global_plan{"none"};
   double plan_lookahead{1.0};  ///< metres along the plan to the sub-goal (global_plan)
   double plan_clearance{0.1};  ///< metres the plan keeps beyond the robot radius (if it can)
@@ -54,7 +59,7 @@ struct EvalConfig {
     v.field("bootstrap_resamples", bootstrap_resamples, "count");
     v.field("clearance_substeps", clearance_substeps, "count per step");
     v.field("record_trajectories", record_trajectories);
-    v.choice("global_plan", global_plan, {"none", "shortest", "explored"});
+    v.choice("global_plan", global_plan, global_plan_modes());
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_clearance", plan_clearance, "m");
     v.field("plan_narrow_clearance", plan_narrow_clearance,
