@@ -862,14 +862,45 @@ TEST(SacAgent, ActBatchOnTwoThreadsMatchesOneActPerObservation) {
     // Two calls per setting split from 4 rows on; 3 rows stay on one thread.
     EXPECT_EQ(SacAgentTesting::worker_tasks(agent) - tasks_before, rows >= 4 ? 4 : 0) << rows;
   }
-  // A net whose half batch passes 2^20 multiply-adds per layer is not split.
+  // A net whose half batch passes 2^20 multiply-adds per layer splits each hidden layer's units
+  // instead (one worker task per hidden layer), with the same actions and noise stream.
   SacConfig wide = small_config();
   wide.hidden = {512, 512};
   SacAgent big(9, 2, wide, rng);
-  std::vector<float> obs(16 * 9, 0.25f), actions(32);
-  big.act_batch(obs.data(), 16, actions.data(), true, rng);
-  EXPECT_EQ(SacAgentTesting::worker_tasks(big), 0);
+  big.update(random_batch(8, 9, 2, rng), rng);
+  for (int rows : {16, 11}) {
+    std::vector<float> obs(static_cast<std::size_t>(rows) * 9);
+    for (float& x : obs) x = static_cast<float>(rng.uniform(-1, 1));
+    for (bool deterministic : {true, false}) {
+      const long tasks_before = SacAgentTesting::worker_tasks(big);
+      Rng r1(90 + rows), r2(90 + rows), r3(90 + rows);
+      std::vector<float> batched(static_cast<std::size_t>(rows) * 2), again(batched.size()),
+          single(batched.size());
+      big.act_batch(obs.data(), rows, batched.data(), deterministic, r1);
+      EXPECT_EQ(SacAgentTesting::worker_tasks(big) - tasks_before, 2) << rows;
+      big.act_batch(obs.data(), rows, again.data(), deterministic, r3);
+      for (int i = 0; i < rows; ++i) {
+        big.act(obs.data() + static_cast<std::size_t>(i) * 9, single.data() + 2 * i, deterministic,
+                r2);
+      }
+      for (std::size_t i = 0; i < batched.size(); ++i) {
+        EXPECT_NEAR(batched[i], single[i], 2e-6) << "rows " << rows << " entry " << i;
+        EXPECT_EQ(batched[i], again[i]) << "rows " << rows << " entry " << i;
+      }
+      EXPECT_EQ(r1.uniform(0, 1), r2.uniform(0, 1)) << "noise streams diverged";
+    }
+  }
   nn::set_pair_threads(false);
+  // One thread: no worker, the same actions as the two-thread unit split.
+  std::vector<float> obs(16 * 9, 0.25f), one(32), two(32);
+  Rng ra(5), rb(5);
+  const long tasks_before = SacAgentTesting::worker_tasks(big);
+  big.act_batch(obs.data(), 16, one.data(), true, ra);
+  EXPECT_EQ(SacAgentTesting::worker_tasks(big), tasks_before);
+  nn::set_pair_threads(true);
+  big.act_batch(obs.data(), 16, two.data(), true, rb);
+  nn::set_pair_threads(false);
+  for (int i = 0; i < 32; ++i) EXPECT_NEAR(one[i], two[i], 2e-6) << i;
 }
 
 TEST(SacConfig, RejectsBadValuesAndParsesHidden) {

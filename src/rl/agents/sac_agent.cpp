@@ -40,13 +40,18 @@ using nn::read_tensor;
 using nn::write_tensor;
 
 constexpr double kTwoPiConst = 2.0 * 3.14159265358979323846;
-// act_batch splits its rows over the two-thread update's threads from kActSplitRows rows on
-// (fewer: the fork/join costs more than half a small forward saves) while half the rows times the
-// largest layer stays within kActSplitWork multiply-adds. Measured (docs/BENCHMARKS.md): 16 rows
-// at 2x256 2.1x faster split, at 3x512 slower on OpenBLAS's native kernel here (larger products
-// are packed, and each thread streams all the weights).
+// act_batch shares its forward between the two-thread update's threads from kActSplitRows rows
+// on (fewer: the fork/join costs more than half a small forward saves). Small layers: the rows
+// split, while half the rows times the largest layer stays within kActSplitWork multiply-adds.
+// Nets with a layer of kActUnitSplitLayer multiply-adds or more (and larger products): each hidden
+// layer's output units split, one fork/join per layer, so that each thread streams half of the
+// weights; with the rows split each thread streamed all of them (OpenBLAS packs products of this
+// size), and 16 rows at 3x512 were slower split than on one thread. Measured (docs/BENCHMARKS.md):
+// 16 rows at 2x256 2.1x faster with the rows split (the units split 1.1x slower than that), at
+// 3x512 1.6-1.9x faster with the units split.
 constexpr int kActSplitRows = 4;
 constexpr std::int64_t kActSplitWork = std::int64_t{1} << 20;
+constexpr std::int64_t kActUnitSplitLayer = std::int64_t{1} << 18;
 constexpr char kAgentMagic[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'T', '1'};
 // The same layout with sac.critic_layer_norm (critic tensors hold the LayerNorm gains and biases).
 constexpr char kAgentMagicNorm[8] = {'S', 'A', 'C', 'N', 'A', 'G', 'L', '1'};
@@ -67,7 +72,8 @@ struct SacAgent::Impl {
   Activations act_many, act_many_second;
   std::int64_t act_rows{0};
   // act_batch splits `rows` over the two threads while rows / 2 <= act_split_half: the most rows
-  // whose product with the actor's largest layer stays within kActSplitWork multiply-adds.
+  // whose product with the actor's largest layer stays within kActSplitWork multiply-adds (0 for
+  // a net with a layer of kActUnitSplitLayer multiply-adds: its units split instead).
   std::int64_t act_split_half{0};
   std::vector<float> act_noise;
   std::int64_t target_rows;
@@ -121,7 +127,7 @@ struct SacAgent::Impl {
     for (std::size_t l = 0; l + 1 < actor.sizes.size(); ++l) {
       largest = std::max<std::int64_t>(largest, std::int64_t{actor.sizes[l]} * actor.sizes[l + 1]);
     }
-    act_split_half = kActSplitWork / largest;
+    act_split_half = largest >= kActUnitSplitLayer ? 0 : kActSplitWork / largest;
     for (int k = 0; k < 2; ++k) {
       critic_act[k] = Activations(critic.sizes, 2 * b, device, c.critic_layer_norm);
       target_act[k] = Activations(target.sizes, target_rows, device, c.critic_layer_norm);
@@ -592,16 +598,29 @@ struct SacAgent::Impl {
     // Two threads (the two-thread update's worker): rows [0, first) here, the rest on the worker
     // into its own buffers. A row's bits can then differ from the one-call forward's in the last
     // place (the products' kernels depend on the row count), never between runs.
-    const bool split = rows >= kActSplitRows && rows / 2 <= act_split_half;
-    nn::PairRunner* const p = split ? pair() : nullptr;
-    const int first = p != nullptr ? rows / 2 : rows;
+    // Large layers or larger products (above): each hidden layer's output units split instead,
+    // so that each thread streams half of the weights.
+    nn::PairRunner* const p = rows >= kActSplitRows ? pair() : nullptr;
+    const bool split_rows = p != nullptr && rows / 2 <= act_split_half;
+    const bool split_units = p != nullptr && !split_rows && nn::blas_path_available(act_many.h[0]);
+    const int first = split_rows ? rows / 2 : rows;
     const std::size_t width = static_cast<std::size_t>(obs_dim);
     std::memcpy(act_many.h[0].data_ptr<float>(), obs, sizeof(float) * first * width);
-    if (p != nullptr) {
+    if (split_rows) {
       std::memcpy(act_many_second.h[0].data_ptr<float>(), obs + first * width,
                   sizeof(float) * (rows - first) * width);
       p->run([&] { forward(actor.nets[0], act_many, first); },
              [&] { forward(actor.nets[0], act_many_second, rows - first); });
+    } else if (split_units) {
+      const std::vector<Layer>& net = actor.nets[0];
+      const int layers = static_cast<int>(net.size());
+      for (int l = 0; l + 1 < layers; ++l) {
+        const int units = net[l].out, half = units / 2 / 8 * 8;  // whole 8-float vectors
+        p->run([&] { nn::forward_layer_units(net[l], true, act_many, l, rows, 0, half); },
+               [&] { nn::forward_layer_units(net[l], true, act_many, l, rows, half, units); });
+      }
+      nn::forward_layer_units(net[layers - 1], false, act_many, layers - 1, rows, 0,
+                              net[layers - 1].out);
     } else {
       forward(actor.nets[0], act_many, rows);
     }

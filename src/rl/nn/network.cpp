@@ -320,6 +320,27 @@ float lane_sum(int n, Term term) {
 
 }  // namespace
 
+void forward_layer_units(const Layer& layer, bool hidden, Activations& act, int l,
+                         std::int64_t rows, int u0, int u1) {
+  SACNAV_DEMAND(!layer.normalized() && 0 <= u0 && u0 <= u1 && u1 <= layer.out);
+  if (u0 == u1) return;
+  const int units = layer.out, width = u1 - u0, n = static_cast<int>(rows);
+  // Columns [u0, u1) of z = bias + x W: the same product as forward_blas()'s with the rows of
+  // the column-major W (and of z) from u0 on, leading dimensions unchanged.
+  float* z = rows_of(act.h[l + 1], 0) + u0;
+  const float* bias = layer.b.data_ptr<float>() + u0;
+  for (int r = 0; r < n; ++r) {
+    std::memcpy(z + static_cast<std::size_t>(r) * units, bias, sizeof(float) * width);
+  }
+  gemm('n', 'n', width, n, layer.in, layer.w.data_ptr<float>() + u0, units, rows_of(act.h[l], 0),
+       layer.in, 1.0f, z, units);
+  if (!hidden) return;
+  for (int r = 0; r < n; ++r) {
+    float* h = z + static_cast<std::size_t>(r) * units;
+    for (int j = 0; j < width; ++j) h[j] = h[j] < 0.0f ? 0.0f : h[j];
+  }
+}
+
 void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t rows) {
   const int layers = static_cast<int>(net.size());
   const int n = static_cast<int>(rows);

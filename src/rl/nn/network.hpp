@@ -82,6 +82,13 @@ struct Activations {
 /// before the ReLU of normalized layers).
 void forward(const std::vector<Layer>& net, Activations& act, std::int64_t rows);
 
+/// CPU (BLAS path) only, layers without LayerNorm: layer l of forward() for its output units
+/// [u0, u1) alone (ReLU if `hidden`), so that two threads can share one layer's product, each
+/// streaming half of its weights. A unit's value may differ from forward()'s in the last bit (the
+/// product's kernel depends on its width), never between calls.
+void forward_layer_units(const Layer& layer, bool hidden, Activations& act, int l,
+                         std::int64_t rows, int u0, int u1);
+
 /// Backward from the gradient already in act.d[L] (rows [in0, in1)): weight gradients from rows
 /// [w0, w1) only (a subset of [in0, in1)); input gradients of hidden layers over [in0, in1). The
 /// first layer's input gradient is not computed here.
