@@ -8,6 +8,35 @@
 #include "sacnav/core/error.hpp"
 
 namespace sacnav {
+namespace {
+
+// Line tracks (rotating segments). Their angle filter: detection noise (rad, a 1 m line) and rate
+// change
+// (rad/s^2); association: angle gate (rad) and the largest distance (m) of a detection's centroid
+// from the track's line; the pivot's sums fade by kLineFade per scan and give a pivot once their
+// smaller eigenvalue reaches kLinePivotSpread (about the squared angle spread times the scans).
+constexpr double kLineAngleNoise = 0.03;
+constexpr double kLineAccelNoise = 2.0;
+constexpr double kLineGate = 0.35;
+constexpr double kLineGap = 0.15;
+constexpr double kLineFade = 0.9;
+constexpr double kLinePivotSpread = 0.03;
+/// Farthest (m) a pivot may lie beyond the visible ends of its line.
+constexpr double kLinePivotSlack = 0.2;
+/// Scans a line track coasts on its rate without a detection (a door seen edge on shows too few
+/// points for a line for a few tenths of a radian); it is still reported meanwhile.
+constexpr int kLineMaxMissed = 15;
+/// Largest pivot change (m) between scans that keeps the half length seen so far.
+constexpr double kLinePivotSteady = 0.03;
+
+/// Angle difference of two lines (mod pi), in [-pi/2, pi/2).
+double line_difference(double a, double b) {
+  double d = std::fmod(a - b + 0.5 * kPi, kPi);
+  if (d < 0.0) d += kPi;
+  return d - 0.5 * kPi;
+}
+
+}  // namespace
 
 void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::string& source,
                                    const std::string& prefix) {
@@ -47,6 +76,18 @@ void validate_mover_tracker_config(const MoverTrackerConfig& c, const std::strin
   if (c.evidence_scans < 0 || c.evidence_scans > 1000) {
     bad("evidence_scans", "must be in [0, 1000] scans", c.evidence_scans);
   }
+  metres("line_min_extent", c.line_min_extent, 0.01, 100.0);
+  if (!(c.line_max_extent == 0.0 ||
+        (c.line_max_extent >= c.line_min_extent && c.line_max_extent <= 100.0))) {
+    bad("line_max_extent", "must be 0 (off) or in [line_min_extent, 100] m", c.line_max_extent);
+  }
+  if (c.line_min_points < 3 || c.line_min_points > 1000) {
+    bad("line_min_points", "must be in [3, 1000]", c.line_min_points);
+  }
+  metres("line_fit_rms", c.line_fit_rms, 0.0, 1.0);
+  if (!(c.line_min_rate > 0.0 && c.line_min_rate <= 100.0)) {
+    bad("line_min_rate", "must be in (0, 100] rad/s", c.line_min_rate);
+  }
 }
 
 MoverTracker::MoverTracker(const LidarConfig& lidar, double dt, MoverTrackerConfig config)
@@ -69,6 +110,9 @@ MoverTracker::MoverTracker(const LidarConfig& lidar, double dt, MoverTrackerConf
   detections_.reserve(angles.size());
   claimed_.resize(lidar.beams);
   moving_.reserve(kMaxTracks);
+  line_detections_.reserve(angles.size());
+  line_claimed_.resize(angles.size());
+  rotating_.reserve(kMaxLines);
 }
 
 void MoverTracker::reset() {
@@ -77,6 +121,8 @@ void MoverTracker::reset() {
   pose_ = Pose2{};
   first_ = true;
   moving_.clear();
+  lines_used_ = 0;
+  rotating_.clear();
 }
 
 void MoverTracker::start(Track& t, const Detection& d) const {
@@ -175,8 +221,55 @@ void MoverTracker::add_detection(int first, int len, bool moved) {
   detections_.push_back({pose_.x + c * mx - s * my, pose_.y + s * mx + c * my, radius, moved});
 }
 
+void MoverTracker::add_line_detection(int first, int len, bool moved) {
+  const int n = static_cast<int>(cos_.size());
+  double mx = 0.0, my = 0.0;
+  for (int j = 0; j < len; ++j) {
+    mx += px_[(first + j) % n];
+    my += py_[(first + j) % n];
+  }
+  mx /= len;
+  my /= len;
+  double sxx = 0.0, sxy = 0.0, syy = 0.0;
+  for (int j = 0; j < len; ++j) {
+    const double dx = px_[(first + j) % n] - mx, dy = py_[(first + j) % n] - my;
+    sxx += dx * dx;
+    sxy += dx * dy;
+    syy += dy * dy;
+  }
+  sxx /= len;
+  sxy /= len;
+  syy /= len;
+  // The smaller eigenvalue of the covariance: the mean squared distance to the fitted line.
+  const double half_sum = 0.5 * (sxx + syy);
+  const double spread = std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+  const double across = std::max(0.0, half_sum - spread);
+  if (std::sqrt(across) > config_.line_fit_rms) return;
+  const double phi = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  const double ux = std::cos(phi), uy = std::sin(phi);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int j = 0; j < len; ++j) {
+    const double t = (px_[(first + j) % n] - mx) * ux + (py_[(first + j) % n] - my) * uy;
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  if (hi - lo < config_.line_min_extent || hi - lo > config_.line_max_extent) return;
+  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+  double angle = std::fmod(phi + pose_.yaw, kPi);
+  if (angle < 0.0) angle += kPi;
+  // lo and hi are along phi; along the direction of `angle` they may have turned round.
+  if (std::cos(angle - phi - pose_.yaw) < 0.0) {
+    const double t = lo;
+    lo = -hi;
+    hi = -t;
+  }
+  line_detections_.push_back(
+      {pose_.x + c * mx - s * my, pose_.y + s * mx + c * my, angle, lo, hi, moved});
+}
+
 void MoverTracker::detect(const double* ranges) {
   detections_.clear();
+  line_detections_.clear();
   const int n = static_cast<int>(cos_.size());
   for (int k = 0; k < n; ++k) {
     const double r = ranges[k];
@@ -224,6 +317,11 @@ void MoverTracker::detect(const double* ranges) {
     };
     const int before = wraps_ ? (first + n - 1) % n : first - 1;
     const int after = wraps_ ? (end + 1) % n : end + 1;
+    if (config_.line_max_extent > 0.0 && len >= config_.line_min_points) {
+      bool moved = false;
+      for (int j = 0; j < len && !moved; ++j) moved = moved_[(first + j) % n] != 0;
+      add_line_detection(first, len, moved);
+    }
     if (len >= config_.min_points && extent <= config_.max_extent && behind(before, first) &&
         behind(after, end)) {
       bool moved = false;
@@ -308,6 +406,8 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion, 
     if (!claimed_[j]) start(tracks_[tracks_used_++], detections_[j]);
   }
 
+  if (config_.line_max_extent > 0.0) update_lines(dt);
+
   // This scan for later free-space tests.
   if (config_.free_lag > 0) {
     past_head_ = (past_head_ + 1) % config_.free_lag;
@@ -327,6 +427,139 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion, 
     const double dx = t.x - pose_.x, dy = t.y - pose_.y;
     moving_.push_back(
         {c * dx + s * dy, -s * dx + c * dy, c * t.vx + s * t.vy, -s * t.vx + c * t.vy, t.radius});
+  }
+}
+
+void MoverTracker::start_line(LineTrack& t, const LineDetection& d) const {
+  t = LineTrack{};
+  t.angle = d.angle;
+  t.p00 = kLineAngleNoise * kLineAngleNoise;
+  t.p11 = 1.0;  // any rate up to about 2 rad/s
+  t.evidence = d.moved ? config_.evidence_scans : 0;
+  t.age = 1;
+  correct_line(t, d, d.angle);
+  t.angle = d.angle;
+  t.rate = 0.0;
+}
+
+void MoverTracker::correct_line(LineTrack& t, const LineDetection& d, double measured) const {
+  // The angle filter (as correct() for positions); a shorter line's angle is less certain (its
+  // noise taken as kLineAngleNoise for a line of 1 m, inversely proportional to its length).
+  const double noise = kLineAngleNoise / std::max(d.last - d.first, 0.1);
+  const double r = noise * noise;
+  const double gain0 = t.p00 / (t.p00 + r), gain1 = t.p01 / (t.p00 + r);
+  const double e = measured - t.angle;
+  t.angle += gain0 * e;
+  t.rate += gain1 * e;
+  const double p00 = (1.0 - gain0) * t.p00, p01 = (1.0 - gain0) * t.p01;
+  t.p11 -= gain1 * t.p01;
+  t.p00 = p00;
+  t.p01 = p01;
+  // The pivot: the point nearest every line so far (I - u u^T projects across a line).
+  const double ux = std::cos(measured), uy = std::sin(measured);
+  const double m00 = 1.0 - ux * ux, m01 = -ux * uy, m11 = 1.0 - uy * uy;
+  t.a00 = kLineFade * t.a00 + m00;
+  t.a01 = kLineFade * t.a01 + m01;
+  t.a11 = kLineFade * t.a11 + m11;
+  t.b0 = kLineFade * t.b0 + m00 * d.cx + m01 * d.cy;
+  t.b1 = kLineFade * t.b1 + m01 * d.cx + m11 * d.cy;
+  t.cx = d.cx;
+  t.cy = d.cy;
+  const double half_trace = 0.5 * (t.a00 + t.a11);
+  const double smaller =
+      half_trace - std::sqrt(0.25 * (t.a00 - t.a11) * (t.a00 - t.a11) + t.a01 * t.a01);
+  const bool had_pivot = t.pivot_ok;
+  t.pivot_ok = false;
+  if (smaller < kLinePivotSpread) return;
+  const double det = t.a00 * t.a11 - t.a01 * t.a01;
+  const double px = (t.a11 * t.b0 - t.a01 * t.b1) / det;
+  const double py = (t.a00 * t.b1 - t.a01 * t.b0) / det;
+  // Along the detection's direction from its centroid; a pivot beyond the visible ends (plus
+  // slack) is not one.
+  const double along = (px - d.cx) * std::cos(d.angle) + (py - d.cy) * std::sin(d.angle);
+  if (along < d.first - kLinePivotSlack || along > d.last + kLinePivotSlack) return;
+  // The half length: the farthest point seen from the pivot, kept while the pivot stays put
+  // (within kLinePivotSteady of the last scan's; early pivots wander).
+  const double reach = std::max(std::abs(d.first - along), std::abs(d.last - along));
+  const bool steady = had_pivot && std::hypot(px - t.px, py - t.py) <= kLinePivotSteady;
+  t.pivot_ok = true;
+  t.px = px;
+  t.py = py;
+  t.half = steady ? std::max(0.98 * t.half, reach) : reach;
+}
+
+void MoverTracker::update_lines(double dt) {
+  const double q = kLineAccelNoise * kLineAccelNoise;
+  for (int i = 0; i < lines_used_; ++i) {
+    LineTrack& t = lines_[i];
+    t.angle += t.rate * dt;
+    const double p00 = t.p00 + 2.0 * dt * t.p01 + dt * dt * t.p11 + q * dt * dt * dt * dt / 4.0;
+    const double p01 = t.p01 + dt * t.p11 + q * dt * dt * dt / 2.0;
+    t.p11 += q * dt * dt;
+    t.p00 = p00;
+    t.p01 = p01;
+  }
+  // Nearest angle first, near the track's line.
+  const int tracks = lines_used_;
+  const int found = static_cast<int>(line_detections_.size());
+  std::array<int, kMaxLines> match;
+  match.fill(-1);
+  std::fill(line_claimed_.begin(), line_claimed_.end(), 0);
+  for (;;) {
+    double best = kLineGate;
+    int bt = -1, bd = -1;
+    for (int i = 0; i < tracks; ++i) {
+      if (match[i] >= 0) continue;
+      const LineTrack& t = lines_[i];
+      // Near the track's line: through its pivot once it has one, else its last centroid.
+      const double ox = t.pivot_ok ? t.px : t.cx, oy = t.pivot_ok ? t.py : t.cy;
+      for (int j = 0; j < found; ++j) {
+        if (line_claimed_[j]) continue;
+        const LineDetection& d = line_detections_[j];
+        const double gap =
+            std::abs((ox - d.cx) * -std::sin(d.angle) + (oy - d.cy) * std::cos(d.angle));
+        if (gap > kLineGap || std::hypot(d.cx - ox, d.cy - oy) > config_.line_max_extent) {
+          continue;
+        }
+        const double e = std::abs(line_difference(d.angle, t.angle));
+        if (e < best) {
+          best = e;
+          bt = i;
+          bd = j;
+        }
+      }
+    }
+    if (bt < 0) break;
+    match[bt] = bd;
+    line_claimed_[bd] = 1;
+  }
+  int kept = 0;
+  for (int i = 0; i < tracks; ++i) {
+    LineTrack t = lines_[i];
+    if (match[i] >= 0) {
+      const LineDetection& d = line_detections_[match[i]];
+      correct_line(t, d, t.angle + line_difference(d.angle, t.angle));
+      t.missed = 0;
+      ++t.age;
+      t.evidence = d.moved ? config_.evidence_scans : std::max(0, t.evidence - 1);
+    } else if (++t.missed > kLineMaxMissed) {
+      continue;
+    }
+    lines_[kept++] = t;
+  }
+  lines_used_ = kept;
+  for (int j = 0; j < found && lines_used_ < kMaxLines; ++j) {
+    if (!line_claimed_[j]) start_line(lines_[lines_used_++], line_detections_[j]);
+  }
+  rotating_.clear();
+  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
+  for (int i = 0; i < lines_used_; ++i) {
+    const LineTrack& t = lines_[i];
+    if (t.age < config_.min_age || !t.pivot_ok) continue;
+    if (std::abs(t.rate) < config_.line_min_rate) continue;
+    if (config_.free_lag > 0 && config_.evidence_scans > 0 && t.evidence == 0) continue;
+    const double dx = t.px - pose_.x, dy = t.py - pose_.y;
+    rotating_.push_back({c * dx + s * dy, -s * dx + c * dy, t.angle - pose_.yaw, t.rate, t.half});
   }
 }
 

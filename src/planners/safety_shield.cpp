@@ -15,6 +15,9 @@ namespace {
 /// Arc-length spacing of the checked poses (m): the clearance between two checked poses can be
 /// at most half of it below the smaller checked value, which the margin must cover.
 constexpr double kArcStep = 0.01;
+/// Metres from a rotating segment's line to its surface (the tracker sees a door's face; its
+/// pivot line runs through the middle of the door).
+constexpr double kDoorHalfWidth = 0.05;
 
 }  // namespace
 
@@ -203,7 +206,7 @@ std::pair<double, double> SafetyShield::steer_candidate(int j, int samples,
 
 Action SafetyShield::limit(const Observation& obs, Action command, double current_v) {
   hits_ = 0;
-  const bool movers = !tracker_.moving().empty();
+  const bool movers = !tracker_.moving().empty() || !tracker_.rotating().empty();
   if (!(command.v > 0.0) && !movers) return command;
   // The fastest v the robot can reach within this step (with movers the shield may speed up).
   const double ceiling_v = !movers ? command.v
@@ -320,6 +323,15 @@ double SafetyShield::mover_check(double omega, double v, double& clear) const {
     for (const MovingTrack& m : tracker_.moving()) {
       const double dx = m.x + m.vx * t - cx, dy = m.y + m.vy * t - cy;
       const double gap = std::sqrt(dx * dx + dy * dy) - (reach + m.radius);
+      clear = std::min(clear, gap);
+      if (gap < 0.0 && time >= horizon) time = t - kMoverStep;
+    }
+    // Rotating segments at constant rate about their pivots (the segment's nearest point).
+    for (const RotatingTrack& r : tracker_.rotating()) {
+      const double a = r.angle + r.rate * t, ux = std::cos(a), uy = std::sin(a);
+      const double dx = cx - r.x, dy = cy - r.y;
+      const double along = std::clamp(dx * ux + dy * uy, -r.half_length, r.half_length);
+      const double gap = std::hypot(dx - along * ux, dy - along * uy) - (reach + kDoorHalfWidth);
       clear = std::min(clear, gap);
       if (gap < 0.0 && time >= horizon) time = t - kMoverStep;
     }

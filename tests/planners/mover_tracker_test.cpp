@@ -187,6 +187,88 @@ TEST(MoverTracker, ResetForgetsTheTracks) {
   EXPECT_EQ(tracker.track_count(), 0);
 }
 
+/// The rotating tracks after each scan of drive()'s poses (as drive(), for line tracks).
+std::vector<std::vector<RotatingTrack>> drive_lines(const Scenario& s, MoverTracker& tracker,
+                                                    Pose2 start, double omega, double v,
+                                                    int scans) {
+  std::vector<std::vector<RotatingTrack>> out;
+  std::vector<double> ranges(static_cast<std::size_t>(s.lidar.beams));
+  Rng rng(1);
+  Pose2 pose = start;
+  const double dt = 0.1;
+  const Pose2 motion = integrate_arc(Pose2{}, v, omega, dt);
+  for (int k = 0; k < scans; ++k) {
+    scan(s, pose, k * dt, ranges.data(), rng);
+    tracker.update(ranges.data(), s.lidar.beams, motion);
+    out.push_back(tracker.rotating());
+    pose = integrate_arc(pose, v, omega, dt);
+  }
+  return out;
+}
+
+TEST(MoverTracker, TracksARevolvingDoorsPivotRateAndLength) {
+  // A 1.0 x 0.08 m door turning about its centre (1.2, 0.5) at 0.7 rad/s, seen by a robot standing
+  // and by one driving past; and turning the other way. From its first second on (its pivot
+  // needs the lines of a few tenths of a radian) it is reported in most scans: not while it is
+  // seen edge on (too few points for a line).
+  for (double rate : {0.7, -0.7}) {
+    for (double v : {0.0, 0.2}) {
+      const auto s = scene(
+          "[{box: {x: 1.2, y: 0.5, width: 1.0, height: 0.08, yaw: 1.6}, motion: "
+          "{type: rotate, yaw_rate: " +
+          std::to_string(rate) + "}}]");
+      MoverTracker tracker(s->lidar, 0.1, MoverTrackerConfig{});
+      const auto tracks = drive_lines(*s, tracker, {0.0, 0.0, 0.0}, 0.0, v, 30);
+      int seen = 0;
+      for (int k = 10; k < 30; ++k) {
+        if (tracks[k].size() != 1) continue;
+        ++seen;
+        // Robot frame: the robot drives along x from the origin at v.
+        const RotatingTrack& r = tracks[k][0];
+        const double robot_x = v * 0.1 * k;
+        EXPECT_NEAR(r.x + robot_x, 1.2, 0.08) << "scan " << k;
+        EXPECT_NEAR(r.y, 0.5, 0.08) << "scan " << k;
+        EXPECT_NEAR(r.rate, rate, 0.2) << "scan " << k;
+        EXPECT_NEAR(r.half_length, 0.5, 0.1) << "scan " << k;
+        // The door's angle at the scan (mod pi).
+        const double door = 1.6 + rate * 0.1 * k;
+        const double e = std::remainder(r.angle - door, kPi);
+        EXPECT_LT(std::abs(e), 0.25) << "scan " << k;  // coasting edge on: up to 0.2
+      }
+      EXPECT_GE(seen, 17) << "rate " << rate << " v " << v;
+    }
+  }
+}
+
+TEST(MoverTracker, StaticWallsAndBoxesAreNotRotating) {
+  // Long straight faces seen while driving and turning: their angle stays put in the odometry
+  // frame, so no line track gets a rate (the scene of WallsAndCorners... plus a 1 m slab).
+  const auto s = scene(
+      "[{box: {x: 1.5, y: 1.0, width: 4.0, height: 0.1, yaw: 0.0}},"
+      " {box: {x: 3.0, y: -1.2, width: 0.6, height: 0.6, yaw: 0.4}},"
+      " {box: {x: 1.0, y: -1.0, width: 1.0, height: 0.08, yaw: 0.7}},"
+      " {box: {x: 0.5, y: -0.9, width: 0.5, height: 0.5, yaw: 0.0}}]");
+  for (double omega : {0.0, 0.4, -0.6, 2.0}) {
+    MoverTracker tracker(s->lidar, 0.1, MoverTrackerConfig{});
+    int rotating = 0;
+    for (const auto& step : drive_lines(*s, tracker, {-1.0, 0.0, 0.0}, omega, 0.34, 40)) {
+      rotating += static_cast<int>(step.size());
+    }
+    EXPECT_EQ(rotating, 0) << "omega " << omega;
+    EXPECT_GT(tracker.line_track_count(), 0) << "omega " << omega;
+  }
+  // Off: no line tracks at all.
+  MoverTrackerConfig off;
+  off.line_max_extent = 0.0;
+  const auto door = scene(
+      "[{box: {x: 1.2, y: 0.5, width: 1.0, height: 0.08, yaw: 0.3}, motion: {type: rotate, "
+      "yaw_rate: 0.7}}]");
+  MoverTracker tracker(door->lidar, 0.1, off);
+  drive_lines(*door, tracker, {0.0, 0.0, 0.0}, 0.0, 0.0, 20);
+  EXPECT_EQ(tracker.line_track_count(), 0);
+  EXPECT_TRUE(tracker.rotating().empty());
+}
+
 TEST(MoverTracker, ConfigErrorsNameTheKey) {
   auto message = [](auto change) {
     SafetyShieldConfig c;
@@ -216,6 +298,14 @@ TEST(MoverTracker, ConfigErrorsNameTheKey) {
   EXPECT_NE(message([](SafetyShieldConfig& c) {
               c.tracker.free_lag = 17;
             }).find("shield.tracker.free_lag"),
+            std::string::npos);
+  EXPECT_NE(message([](SafetyShieldConfig& c) {
+              c.tracker.line_max_extent = 0.1;
+            }).find("shield.tracker.line_max_extent"),
+            std::string::npos);
+  EXPECT_NE(message([](SafetyShieldConfig& c) {
+              c.tracker.line_min_rate = 0.0;
+            }).find("shield.tracker.line_min_rate"),
             std::string::npos);
   EXPECT_EQ(message([](SafetyShieldConfig&) {}), "accepted");
 }

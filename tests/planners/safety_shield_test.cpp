@@ -340,6 +340,44 @@ TEST(ShieldedPolicy, TrackedMoversKeepTheRobotClearOfAFastCrossingLonger) {
   }
 }
 
+/// Stands still, turning nowhere: whatever comes at it.
+class Stand final : public Policy {
+ public:
+  Action act(const Observation&) override { return {0.0, 0.0}; }
+  std::string name() const override { return "stand"; }
+};
+
+TEST(ShieldedPolicy, ARevolvingDoorsSweepIsLeftInTime) {
+  // A robot standing 0.55 m from the pivot of a 1.0 m door that turns at 0.8 rad/s: the door's
+  // end reaches it after about 1.9 s. The static shield lets it stand (standing is safe against
+  // a static scan); the mover check without rotating lines does not see the door as moving
+  // (it is wider than max_extent); with them the robot leaves the sweep in time.
+  const auto s = std::make_shared<const Scenario>(parse_scenario(
+      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: -0.55, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 1.5, y: 1.7}\n"
+      "lidar: {beams: 108, angle_min_deg: -180.0, angle_max_deg: 176.6666667, range_max: 3.5}\n"
+      "obstacles: [{box: {x: 0.0, y: 0.0, width: 1.0, height: 0.08, yaw: 1.6}, motion: {type: "
+      "rotate, yaw_rate: 0.8}}]\n",
+      "shield_test"));
+  Stand stand;
+  const auto raw = roll_out(s, stand);
+  ASSERT_EQ(raw.trajectory.outcome, Outcome::kCollision);
+  EXPECT_TRUE(raw.trajectory.collision_moving);
+  SafetyShieldConfig movers = on(0.3, 0.03);
+  movers.steer_samples = 21;
+  movers.mover_horizon = 1.5;
+  SafetyShieldConfig without = movers;
+  without.tracker.line_max_extent = 0.0;
+  ShieldedPolicy blind(stand, s->robot, s->lidar, s->sim.dt, without);
+  const auto a = roll_out(s, blind);
+  EXPECT_EQ(a.trajectory.outcome, Outcome::kCollision);
+  ShieldedPolicy seeing(stand, s->robot, s->lidar, s->sim.dt, movers);
+  const auto b = roll_out(s, seeing);
+  EXPECT_NE(b.trajectory.outcome, Outcome::kCollision)
+      << "collision at step " << b.trajectory.steps();
+  EXPECT_GT(seeing.episode_interventions(), 0);
+}
+
 TEST(SafetyShield, WithoutTrackedMoversTheMoverCheckChangesNothing) {
   // Walls only (no small objects the tracker could take for movers): mover_horizon > 0 gives the
   // commands of the static shield, step for step.

@@ -21,6 +21,18 @@
 // seems to move, but nothing of it ever stands where the scan saw through. Allocation-free after
 // construction; at
 // most kMaxTracks tracks. Defaults chosen on the dynamic validation worlds (docs/SCENARIOS.md).
+//
+// Rotating segments (a revolving door; line_max_extent > 0): a segment of at least
+// `line_min_points` points, `line_min_extent` to `line_max_extent` long, whose points lie within
+// `line_fit_rms` (root mean square) of their fitted line is a line detection. Line tracks follow
+// the line's angle (mod pi) with a constant-rate Kalman filter, matched nearest angle first within
+// kLineGate of the prediction and near the track's line; the pivot is the point nearest all the
+// track's lines so far (least squares, older lines fading), defined once they span enough angle;
+// the half length is the farthest a point has been seen from the pivot along the line. A wall
+// seen from a moving robot keeps its angle in the odometry frame, so only a turning line gets a
+// rate. A line track counts as rotating when seen `min_age` scans in a row, its rate is at least
+// `line_min_rate`, its pivot is defined and (as for movers) it had free-space evidence within
+// `evidence_scans` scans.
 #include <array>
 #include <string>
 #include <vector>
@@ -47,6 +59,11 @@ struct MoverTrackerConfig {
   int evidence_scans{10};       ///< a track counts as moving this long after free-space evidence
   double free_gap{0.05};        ///< m, a point this much short of then-free space is moving
   double free_range{2.5};       ///< m, farthest point the free-space test judges (beams spread)
+  double line_min_extent{0.3};  ///< m, shortest segment that can be a rotating line
+  double line_max_extent{2.0};  ///< m, longest (0: rotating lines off)
+  int line_min_points{6};       ///< hits a line detection needs
+  double line_fit_rms{0.02};    ///< m, root mean square distance of the points to their line
+  double line_min_rate{0.1};    ///< rad/s, slower line tracks are taken as static
 
   void visit(FieldVisitor& v) {
     v.field("join_distance", join_distance, "m");
@@ -64,6 +81,11 @@ struct MoverTrackerConfig {
     v.field("evidence_scans", evidence_scans, "scans (0 = no evidence needed)");
     v.field("free_gap", free_gap, "m");
     v.field("free_range", free_range, "m");
+    v.field("line_min_extent", line_min_extent, "m");
+    v.field("line_max_extent", line_max_extent, "m (0 = rotating lines off)");
+    v.field("line_min_points", line_min_points, "count");
+    v.field("line_fit_rms", line_fit_rms, "m");
+    v.field("line_min_rate", line_min_rate, "rad/s");
   }
 };
 /// Throws InputError naming `source` and the key (`<prefix><key>`) for out-of-range values.
@@ -75,6 +97,14 @@ struct MovingTrack {
   double x{0.0}, y{0.0};
   double vx{0.0}, vy{0.0};
   double radius{0.0};
+};
+
+/// A rotating segment in the robot frame of the last scan: pivot (m), the segment's angle (rad,
+/// mod pi) and rate (rad/s), and how far it reaches from the pivot each way (m).
+struct RotatingTrack {
+  double x{0.0}, y{0.0};
+  double angle{0.0}, rate{0.0};
+  double half_length{0.0};
 };
 
 class MoverTracker {
@@ -95,6 +125,11 @@ class MoverTracker {
   const std::vector<MovingTrack>& moving() const { return moving_; }
   /// Every live track (moving or not), for tests and diagnostics.
   int track_count() const { return tracks_used_; }
+  /// Line tracks that count as rotating, robot frame of the last scan.
+  const std::vector<RotatingTrack>& rotating() const { return rotating_; }
+  /// Every live line track (rotating or not), for tests and diagnostics.
+  int line_track_count() const { return lines_used_; }
+  static constexpr int kMaxLines = 16;
 
  private:
   struct Detection {
@@ -109,7 +144,29 @@ class MoverTracker {
     int evidence{0};  ///< scans left since a detection with points in formerly free space
     double vx{0.0}, vy{0.0}, radius{0.0};
   };
+  struct LineDetection {
+    double cx, cy;       ///< centroid, odometry frame
+    double angle;        ///< direction, odometry frame, [0, pi)
+    double first, last;  ///< the points' extreme positions along the direction from the centroid
+    bool moved;
+  };
+  /// The angle and its rate: a constant-rate Kalman filter; the pivot: the point nearest all
+  /// lines so far, from the sums a = sum (I - u u^T) and b = sum (I - u u^T) c (older fading).
+  struct LineTrack {
+    double angle{0.0}, rate{0.0};         ///< odometry frame, angle unwrapped
+    double p00{0.0}, p01{0.0}, p11{0.0};  ///< covariance of (angle, rate)
+    double a00{0.0}, a01{0.0}, a11{0.0}, b0{0.0}, b1{0.0};
+    double cx{0.0}, cy{0.0};  ///< the last detection's centroid
+    double px{0.0}, py{0.0};  ///< pivot (valid: pivot_ok)
+    double half{0.0};
+    bool pivot_ok{false};
+    int age{0}, missed{0}, evidence{0};
+  };
   void start(Track& t, const Detection& d) const;
+  void add_line_detection(int first, int len, bool moved);
+  void update_lines(double dt);
+  void start_line(LineTrack& t, const LineDetection& d) const;
+  void correct_line(LineTrack& t, const LineDetection& d, double measured) const;
   void predict(Track& t, double dt) const;
   void correct(Track& t, const Detection& d) const;
   void detect(const double* ranges);
@@ -135,6 +192,11 @@ class MoverTracker {
   Pose2 pose_{};  ///< the robot in the odometry frame (integrated motions)
   bool first_{true};
   std::vector<MovingTrack> moving_;
+  std::vector<LineDetection> line_detections_;
+  std::vector<char> line_claimed_;
+  std::array<LineTrack, kMaxLines> lines_{};
+  int lines_used_{0};
+  std::vector<RotatingTrack> rotating_;
 };
 
 }  // namespace sacnav

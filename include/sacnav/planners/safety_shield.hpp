@@ -20,13 +20,15 @@
 // Moving obstacles (mover_horizon > 0): a MoverTracker on the same scan
 // (planners/mover_tracker.hpp) gives the obstacles that move, with their velocities. A command also
 // has to keep the robot disc `mover_margin` clear of every tracked obstacle extrapolated at
-// constant velocity for `mover_horizon` seconds, the command held that long. Standing still is then
-// not always safe: when the command is not, every candidate (speeds from 0 to v_max, the command's
-// turn rate and the steering samples) is checked, and the one that stays clear longest wins (ties:
-// the cheapest, as above), so the robot waits for a crossing obstacle, drives on ahead of it or
-// turns away. Known limit: turning is cheaper than stopping, so against a mover faster than the
-// robot it may flee along the mover's path, clear for the horizon and caught later (tests/planners/
-// safety_shield_test.cpp).
+// constant velocity for `mover_horizon` seconds, the command held that long, and clear of every
+// rotating segment the tracker reports (a revolving door) turned at its rate about its pivot.
+// Standing still is then not always safe: when the command is not, every candidate (speeds from 0
+// to v_max, the command's turn rate and the steering samples) is checked, and the one that stays
+// clear longest wins (ties: the cheapest, as above), so the robot waits for a crossing obstacle,
+// drives on ahead of it or turns away. Known limit: turning is cheaper than stopping, so against a
+// mover faster than the robot it may flee along the mover's path, clear for the horizon and caught
+// later (tests/planners/safety_shield_test.cpp).
+//
 // Off by default; `sacnav eval --shield`, the evaluator's `shield:` section and the ROS node's
 // `shield` parameters turn it on. Parameters in docs/PLANNERS.md.
 #include <string>
@@ -105,6 +107,8 @@ class SafetyShield {
   bool safe(double omega, double v) const;
   /// The tracked movers of the last filter() (robot frame; empty with mover_horizon = 0).
   const std::vector<MovingTrack>& movers() const { return tracker_.moving(); }
+  /// The rotating segments of the last filter() (robot frame).
+  const std::vector<RotatingTrack>& rotating() const { return tracker_.rotating(); }
   /// Seconds (omega, v) held keeps the mover margin against the last filter()'s tracks, up to
   /// mover_horizon (returned when it never comes closer).
   double mover_time(double omega, double v) const;
