@@ -26,7 +26,7 @@ std::shared_ptr<const Scenario> dynamic_world() {
   return std::make_shared<const Scenario>(std::move(s));
 }
 
-void shield_filter(benchmark::State& state, double mover_horizon) {
+void shield_filter(benchmark::State& state, double mover_horizon, bool lines) {
   const auto scenario = dynamic_world();
   EnvConfig config;
   config.start_goal = StartGoalMode::kSampled;
@@ -50,23 +50,28 @@ void shield_filter(benchmark::State& state, double mover_horizon) {
   c.steer_samples = 21;
   c.recovery_after = 10;
   c.mover_horizon = mover_horizon;
+  if (!lines) c.tracker.line_max_extent = 0.0;  // no rotating segments (revolving doors)
   SafetyShield shield(scenario->robot, scenario->lidar, scenario->sim.dt, c);
   std::size_t i = 0;
-  long movers = 0;
+  long movers = 0, rotating = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % observations.size();
     if (k == 0) shield.reset();
     const Action a = shield.filter(observations[k], commands[k]);
     benchmark::DoNotOptimize(a);
     movers += static_cast<long>(shield.movers().size());
+    rotating += static_cast<long>(shield.rotating().size());
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["movers_per_step"] =
       benchmark::Counter(static_cast<double>(movers) / static_cast<double>(state.iterations()));
+  state.counters["rotating_per_step"] =
+      benchmark::Counter(static_cast<double>(rotating) / static_cast<double>(state.iterations()));
 }
 
-BENCHMARK_CAPTURE(shield_filter, static_only, 0.0);
-BENCHMARK_CAPTURE(shield_filter, with_movers, 1.5);
+BENCHMARK_CAPTURE(shield_filter, static_only, 0.0, true);
+BENCHMARK_CAPTURE(shield_filter, with_movers, 1.5, true);
+BENCHMARK_CAPTURE(shield_filter, with_movers_no_lines, 1.5, false);
 
 }  // namespace
 }  // namespace sacnav

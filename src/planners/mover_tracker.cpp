@@ -542,6 +542,9 @@ void MoverTracker::update_lines(double dt) {
       t.missed = 0;
       ++t.age;
       t.evidence = d.moved ? config_.evidence_scans : std::max(0, t.evidence - 1);
+      const bool turning = t.pivot_ok && std::abs(t.rate) >= config_.line_min_rate &&
+                           t.half <= config_.line_max_extent;
+      t.confirmed = turning ? t.confirmed + 1 : 0;
     } else if (++t.missed > kLineMaxMissed) {
       continue;
     }
@@ -555,8 +558,9 @@ void MoverTracker::update_lines(double dt) {
   const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
   for (int i = 0; i < lines_used_; ++i) {
     const LineTrack& t = lines_[i];
-    if (t.age < config_.min_age || !t.pivot_ok) continue;
-    if (std::abs(t.rate) < config_.line_min_rate) continue;
+    // Turning (pivot, rate, a half length a door can have) in min_age detections in a row; a
+    // track coasting since then is still reported.
+    if (t.confirmed < config_.min_age) continue;
     if (config_.free_lag > 0 && config_.evidence_scans > 0 && t.evidence == 0) continue;
     const double dx = t.px - pose_.x, dy = t.py - pose_.y;
     rotating_.push_back({c * dx + s * dy, -s * dx + c * dy, t.angle - pose_.yaw, t.rate, t.half});

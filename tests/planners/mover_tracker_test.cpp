@@ -257,6 +257,21 @@ TEST(MoverTracker, StaticWallsAndBoxesAreNotRotating) {
     EXPECT_EQ(rotating, 0) << "omega " << omega;
     EXPECT_GT(tracker.line_track_count(), 0) << "omega " << omega;
   }
+  // Circles crossing in front of a wall and sliding along it (segments of wall and mover that
+  // change shape from scan to scan, with free-space evidence): not rotating either.
+  const auto movers = scene(
+      "[{box: {x: 0.0, y: 1.1, width: 6.0, height: 0.2, yaw: 0.0}},"
+      " {circle: {x: 1.5, y: 0.83, radius: 0.15}, motion: {type: linear, velocity: [-0.4, 0.0],"
+      " region: {x_min: -3.0, y_min: 0.6, x_max: 3.0, y_max: 0.99}}},"
+      " {circle: {x: -1.0, y: -0.5, radius: 0.2}, motion: {type: linear, velocity: [0.1, 0.45]}}]");
+  for (double v : {0.0, 0.3}) {
+    MoverTracker tracker(movers->lidar, 0.1, MoverTrackerConfig{});
+    int rotating = 0;
+    for (const auto& step : drive_lines(*movers, tracker, {-2.0, 0.0, 0.0}, 0.0, v, 40)) {
+      rotating += static_cast<int>(step.size());
+    }
+    EXPECT_EQ(rotating, 0) << "v " << v;
+  }
   // Off: no line tracks at all.
   MoverTrackerConfig off;
   off.line_max_extent = 0.0;

@@ -30,9 +30,10 @@
 // track's lines so far (least squares, older lines fading), defined once they span enough angle;
 // the half length is the farthest a point has been seen from the pivot along the line. A wall
 // seen from a moving robot keeps its angle in the odometry frame, so only a turning line gets a
-// rate. A line track counts as rotating when seen `min_age` scans in a row, its rate is at least
-// `line_min_rate`, its pivot is defined and (as for movers) it had free-space evidence within
-// `evidence_scans` scans.
+// rate. A line track counts as rotating once, in `min_age` detections in a row, it had a pivot,
+// a rate of at least `line_min_rate` and a half length within line_max_extent, and (as for
+// movers) it had free-space evidence within `evidence_scans` scans; it is still reported while
+// it coasts (up to 1.5 s without a detection: a door seen edge on).
 #include <array>
 #include <string>
 #include <vector>
@@ -161,6 +162,7 @@ class MoverTracker {
     double half{0.0};
     bool pivot_ok{false};
     int age{0}, missed{0}, evidence{0};
+    int confirmed{0};  ///< detections in a row with a pivot, a rate and a door's half length
   };
   void start(Track& t, const Detection& d) const;
   void add_line_detection(int first, int len, bool moved);
