@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "planners/beams.hpp"
 #include "sacnav/core/error.hpp"
@@ -28,6 +29,68 @@ constexpr double kLinePivotSlack = 0.2;
 constexpr int kLineMaxMissed = 15;
 /// Largest pivot change (m) between scans that keeps the half length seen so far.
 constexpr double kLinePivotSteady = 0.03;
+
+/// The covariance of a constant-rate Kalman filter's (value, rate) after `dt` seconds of white
+/// acceleration noise of variance q.
+void predict_covariance(double& p00, double& p01, double& p11, double dt, double q) {
+  const double n00 = p00 + 2.0 * dt * p01 + dt * dt * p11 + q * dt * dt * dt * dt / 4.0;
+  const double n01 = p01 + dt * p11 + q * dt * dt * dt / 2.0;
+  p11 += q * dt * dt;
+  p00 = n00;
+  p01 = n01;
+}
+
+/// A measurement of the value with noise variance r: the gains of value and rate, and the
+/// covariance updated.
+std::pair<double, double> correct_covariance(double& p00, double& p01, double& p11, double r) {
+  const double s = p00 + r;
+  const double k0 = p00 / s, k1 = p01 / s;
+  const double n00 = (1.0 - k0) * p00, n01 = (1.0 - k0) * p01;
+  p11 -= k1 * p01;
+  p00 = n00;
+  p01 = n01;
+  return {k0, k1};
+}
+
+/// Nearest pairs first: repeatedly the pair (track i, detection j), neither matched yet, with the
+/// smallest cost(i, j) below `gate`; then match[i] = j and claimed[j] = 1 (match -1: none).
+template <typename Cost>
+void match_nearest_first(int tracks, int found, double gate, const Cost& cost, int* match,
+                         char* claimed) {
+  std::fill(match, match + tracks, -1);
+  std::fill(claimed, claimed + found, 0);
+  for (;;) {
+    double best = gate;
+    int bt = -1, bd = -1;
+    for (int i = 0; i < tracks; ++i) {
+      if (match[i] >= 0) continue;
+      for (int j = 0; j < found; ++j) {
+        if (claimed[j]) continue;
+        const double c = cost(i, j);
+        if (c < best) {
+          best = c;
+          bt = i;
+          bd = j;
+        }
+      }
+    }
+    if (bt < 0) break;
+    match[bt] = bd;
+    claimed[bd] = 1;
+  }
+}
+
+/// Mean of the points first .. first + len - 1 (indices mod n) of x, y.
+void segment_mean(const double* x, const double* y, int n, int first, int len, double& mx,
+                  double& my) {
+  mx = my = 0.0;
+  for (int j = 0; j < len; ++j) {
+    mx += x[(first + j) % n];
+    my += y[(first + j) % n];
+  }
+  mx /= len;
+  my /= len;
+}
 
 /// Angle difference of two lines (mod pi), in [-pi/2, pi/2).
 double line_difference(double a, double b) {
@@ -137,29 +200,19 @@ void MoverTracker::start(Track& t, const Detection& d) const {
 }
 
 void MoverTracker::predict(Track& t, double dt) const {
-  const double q = config_.accel_noise * config_.accel_noise;
   t.x += t.vx * dt;
   t.y += t.vy * dt;
-  const double p00 = t.p00 + 2.0 * dt * t.p01 + dt * dt * t.p11 + q * dt * dt * dt * dt / 4.0;
-  const double p01 = t.p01 + dt * t.p11 + q * dt * dt * dt / 2.0;
-  t.p11 += q * dt * dt;
-  t.p00 = p00;
-  t.p01 = p01;
+  predict_covariance(t.p00, t.p01, t.p11, dt, config_.accel_noise * config_.accel_noise);
 }
 
 void MoverTracker::correct(Track& t, const Detection& d) const {
-  const double r = config_.position_noise * config_.position_noise;
-  const double s = t.p00 + r;
-  const double k0 = t.p00 / s, k1 = t.p01 / s;
+  const auto [k0, k1] =
+      correct_covariance(t.p00, t.p01, t.p11, config_.position_noise * config_.position_noise);
   const double ex = d.x - t.x, ey = d.y - t.y;
   t.x += k0 * ex;
   t.y += k0 * ey;
   t.vx += k1 * ex;
   t.vy += k1 * ey;
-  const double p00 = (1.0 - k0) * t.p00, p01 = (1.0 - k0) * t.p01;
-  t.p11 -= k1 * t.p01;
-  t.p00 = p00;
-  t.p01 = p01;
 }
 
 void MoverTracker::mark_moved() {
@@ -203,12 +256,7 @@ void MoverTracker::add_detection(int first, int len, bool moved) {
   const int end = (first + len - 1) % n;
   const double extent = std::hypot(px_[first] - px_[end], py_[first] - py_[end]);
   double mx = 0.0, my = 0.0;
-  for (int j = 0; j < len; ++j) {
-    mx += px_[(first + j) % n];
-    my += py_[(first + j) % n];
-  }
-  mx /= len;
-  my /= len;
+  segment_mean(px_.data(), py_.data(), n, first, len, mx, my);
   const double radius = 0.5 * extent;
   const double d = std::hypot(mx, my);
   if (d > 0.0) {
@@ -224,12 +272,7 @@ void MoverTracker::add_detection(int first, int len, bool moved) {
 void MoverTracker::add_line_detection(int first, int len, bool moved) {
   const int n = static_cast<int>(cos_.size());
   double mx = 0.0, my = 0.0;
-  for (int j = 0; j < len; ++j) {
-    mx += px_[(first + j) % n];
-    my += py_[(first + j) % n];
-  }
-  mx /= len;
-  my /= len;
+  segment_mean(px_.data(), py_.data(), n, first, len, mx, my);
   double sxx = 0.0, sxy = 0.0, syy = 0.0;
   for (int j = 0; j < len; ++j) {
     const double dx = px_[(first + j) % n] - mx, dy = py_[(first + j) % n] - my;
@@ -356,33 +399,16 @@ void MoverTracker::update(const double* ranges, int count, const Pose2& motion, 
   }
   for (int i = 0; i < tracks_used_; ++i) predict(tracks_[i], dt);
   detect(ranges);
-  // Nearest pairs first: repeatedly the closest (track prediction, detection) within the gate.
+  // Nearest pairs first: the closest (track prediction, detection) within the gate.
   const int tracks = tracks_used_;
   const int found = static_cast<int>(detections_.size());
   std::array<int, kMaxTracks> match;
-  match.fill(-1);
-  std::fill(claimed_.begin(), claimed_.end(), 0);  // detections already matched
-  for (;;) {
-    double best = config_.gate;
-    int bt = -1, bd = -1;
-    for (int i = 0; i < tracks; ++i) {
-      if (match[i] >= 0) continue;
-      const Track& t = tracks_[i];
-      const double qx = t.x, qy = t.y;  // predicted to this scan
-      for (int j = 0; j < found; ++j) {
-        if (claimed_[j]) continue;
-        const double d = std::hypot(detections_[j].x - qx, detections_[j].y - qy);
-        if (d < best) {
-          best = d;
-          bt = i;
-          bd = j;
-        }
-      }
-    }
-    if (bt < 0) break;
-    match[bt] = bd;
-    claimed_[bd] = 1;
-  }
+  match_nearest_first(
+      tracks, found, config_.gate,
+      [&](int t, int d) {
+        return std::hypot(detections_[d].x - tracks_[t].x, detections_[d].y - tracks_[t].y);
+      },
+      match.data(), claimed_.data());
   // Correct matched tracks, age the rest, drop the lost ones (compacting in place).
   int kept = 0;
   for (int i = 0; i < tracks; ++i) {
@@ -446,15 +472,10 @@ void MoverTracker::correct_line(LineTrack& t, const LineDetection& d, double mea
   // The angle filter (as correct() for positions); a shorter line's angle is less certain (its
   // noise taken as kLineAngleNoise for a line of 1 m, inversely proportional to its length).
   const double noise = kLineAngleNoise / std::max(d.last - d.first, 0.1);
-  const double r = noise * noise;
-  const double gain0 = t.p00 / (t.p00 + r), gain1 = t.p01 / (t.p00 + r);
+  const auto [gain0, gain1] = correct_covariance(t.p00, t.p01, t.p11, noise * noise);
   const double e = measured - t.angle;
   t.angle += gain0 * e;
   t.rate += gain1 * e;
-  const double p00 = (1.0 - gain0) * t.p00, p01 = (1.0 - gain0) * t.p01;
-  t.p11 -= gain1 * t.p01;
-  t.p00 = p00;
-  t.p01 = p01;
   // The pivot: the point nearest every line so far (I - u u^T projects across a line).
   const double ux = std::cos(measured), uy = std::sin(measured);
   const double m00 = 1.0 - ux * ux, m01 = -ux * uy, m11 = 1.0 - uy * uy;
@@ -489,50 +510,27 @@ void MoverTracker::correct_line(LineTrack& t, const LineDetection& d, double mea
 }
 
 void MoverTracker::update_lines(double dt) {
-  const double q = kLineAccelNoise * kLineAccelNoise;
   for (int i = 0; i < lines_used_; ++i) {
     LineTrack& t = lines_[i];
     t.angle += t.rate * dt;
-    const double p00 = t.p00 + 2.0 * dt * t.p01 + dt * dt * t.p11 + q * dt * dt * dt * dt / 4.0;
-    const double p01 = t.p01 + dt * t.p11 + q * dt * dt * dt / 2.0;
-    t.p11 += q * dt * dt;
-    t.p00 = p00;
-    t.p01 = p01;
+    predict_covariance(t.p00, t.p01, t.p11, dt, kLineAccelNoise * kLineAccelNoise);
   }
-  // Nearest angle first, near the track's line.
+  // Nearest angle first, near the track's line: through its pivot once it has one, else its
+  // last centroid.
   const int tracks = lines_used_;
   const int found = static_cast<int>(line_detections_.size());
   std::array<int, kMaxLines> match;
-  match.fill(-1);
-  std::fill(line_claimed_.begin(), line_claimed_.end(), 0);
-  for (;;) {
-    double best = kLineGate;
-    int bt = -1, bd = -1;
-    for (int i = 0; i < tracks; ++i) {
-      if (match[i] >= 0) continue;
-      const LineTrack& t = lines_[i];
-      // Near the track's line: through its pivot once it has one, else its last centroid.
-      const double ox = t.pivot_ok ? t.px : t.cx, oy = t.pivot_ok ? t.py : t.cy;
-      for (int j = 0; j < found; ++j) {
-        if (line_claimed_[j]) continue;
-        const LineDetection& d = line_detections_[j];
-        const double gap =
-            std::abs((ox - d.cx) * -std::sin(d.angle) + (oy - d.cy) * std::cos(d.angle));
-        if (gap > kLineGap || std::hypot(d.cx - ox, d.cy - oy) > config_.line_max_extent) {
-          continue;
-        }
-        const double e = std::abs(line_difference(d.angle, t.angle));
-        if (e < best) {
-          best = e;
-          bt = i;
-          bd = j;
-        }
-      }
+  auto cost = [&](int i, int j) {
+    const LineTrack& t = lines_[i];
+    const LineDetection& d = line_detections_[j];
+    const double ox = t.pivot_ok ? t.px : t.cx, oy = t.pivot_ok ? t.py : t.cy;
+    const double gap = std::abs((ox - d.cx) * -std::sin(d.angle) + (oy - d.cy) * std::cos(d.angle));
+    if (gap > kLineGap || std::hypot(d.cx - ox, d.cy - oy) > config_.line_max_extent) {
+      return std::numeric_limits<double>::infinity();
     }
-    if (bt < 0) break;
-    match[bt] = bd;
-    line_claimed_[bd] = 1;
-  }
+    return std::abs(line_difference(d.angle, t.angle));
+  };
+  match_nearest_first(tracks, found, kLineGate, cost, match.data(), line_claimed_.data());
   int kept = 0;
   for (int i = 0; i < tracks; ++i) {
     LineTrack t = lines_[i];

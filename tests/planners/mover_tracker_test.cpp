@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "sacnav/core/error.hpp"
@@ -27,10 +28,11 @@ std::shared_ptr<const Scenario> scene(const std::string& obstacles) {
 }
 
 /// Scans of `s` from the poses of an arc (omega, v) from `start`, one per 0.1 s, fed to the tracker
-/// with the exact motion between them. Returns the moving tracks after each scan.
-std::vector<std::vector<MovingTrack>> drive(const Scenario& s, MoverTracker& tracker, Pose2 start,
-                                            double omega, double v, int scans) {
-  std::vector<std::vector<MovingTrack>> out;
+/// with the exact motion between them. Returns take(tracker) after each scan.
+template <typename Take>
+auto drive_taking(const Scenario& s, MoverTracker& tracker, Pose2 start, double omega, double v,
+                  int scans, Take take) {
+  std::vector<std::decay_t<decltype(take(tracker))>> out;
   std::vector<double> ranges(static_cast<std::size_t>(s.lidar.beams));
   Rng rng(1);
   Pose2 pose = start;
@@ -39,10 +41,25 @@ std::vector<std::vector<MovingTrack>> drive(const Scenario& s, MoverTracker& tra
   for (int k = 0; k < scans; ++k) {
     scan(s, pose, k * dt, ranges.data(), rng);
     tracker.update(ranges.data(), s.lidar.beams, motion);
-    out.push_back(tracker.moving());
+    out.push_back(take(tracker));
     pose = integrate_arc(pose, v, omega, dt);
   }
   return out;
+}
+
+/// The moving tracks after each scan of drive_taking().
+std::vector<std::vector<MovingTrack>> drive(const Scenario& s, MoverTracker& tracker, Pose2 start,
+                                            double omega, double v, int scans) {
+  return drive_taking(s, tracker, start, omega, v, scans,
+                      [](const MoverTracker& t) { return t.moving(); });
+}
+
+/// The rotating tracks after each scan of drive_taking().
+std::vector<std::vector<RotatingTrack>> drive_lines(const Scenario& s, MoverTracker& tracker,
+                                                    Pose2 start, double omega, double v,
+                                                    int scans) {
+  return drive_taking(s, tracker, start, omega, v, scans,
+                      [](const MoverTracker& t) { return t.rotating(); });
 }
 
 /// Mean of the moving tracks' values from scan `from` on, and the fraction of scans with one.
@@ -185,25 +202,6 @@ TEST(MoverTracker, ResetForgetsTheTracks) {
   tracker.reset();
   EXPECT_TRUE(tracker.moving().empty());
   EXPECT_EQ(tracker.track_count(), 0);
-}
-
-/// The rotating tracks after each scan of drive()'s poses (as drive(), for line tracks).
-std::vector<std::vector<RotatingTrack>> drive_lines(const Scenario& s, MoverTracker& tracker,
-                                                    Pose2 start, double omega, double v,
-                                                    int scans) {
-  std::vector<std::vector<RotatingTrack>> out;
-  std::vector<double> ranges(static_cast<std::size_t>(s.lidar.beams));
-  Rng rng(1);
-  Pose2 pose = start;
-  const double dt = 0.1;
-  const Pose2 motion = integrate_arc(Pose2{}, v, omega, dt);
-  for (int k = 0; k < scans; ++k) {
-    scan(s, pose, k * dt, ranges.data(), rng);
-    tracker.update(ranges.data(), s.lidar.beams, motion);
-    out.push_back(tracker.rotating());
-    pose = integrate_arc(pose, v, omega, dt);
-  }
-  return out;
 }
 
 TEST(MoverTracker, TracksARevolvingDoorsPivotRateAndLength) {
