@@ -52,7 +52,7 @@ struct MoverTrackerConfig {
   double gate{0.3};             ///< m, detection to predicted track centre
   double position_noise{0.03};  ///< m, standard deviation of a detection's centre (Kalman R)
   double accel_noise{1.0};      ///< m/s^2, standard deviation of a mover's acceleration (Kalman Q)
-  int min_age{3};               ///< consecutive scans before a track can count as moving
+  int min_age{2};               ///< consecutive scans before a track can count as moving
   double min_speed{0.12};       ///< m/s, slower tracks are taken as static
   double max_speed{1.5};        ///< m/s, faster fits are association errors (track restarts)
   int max_missed{2};            ///< scans a track survives without a detection
