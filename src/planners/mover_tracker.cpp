@@ -27,6 +27,9 @@ constexpr double kLinePivotSlack = 0.2;
 /// Scans a line track coasts on its rate without a detection (a door seen edge on shows too few
 /// points for a line for a few tenths of a radian); it is still reported meanwhile.
 constexpr int kLineMaxMissed = 15;
+/// Turning detections in a row before a line track counts as rotating (with 2, false rotating
+/// tracks among movers near walls were twice as frequent; docs/BENCHMARKS.md).
+constexpr int kLineConfirm = 3;
 /// Largest pivot change (m) between scans that keeps the half length seen so far.
 constexpr double kLinePivotSteady = 0.03;
 
@@ -556,9 +559,9 @@ void MoverTracker::update_lines(double dt) {
   const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
   for (int i = 0; i < lines_used_; ++i) {
     const LineTrack& t = lines_[i];
-    // Turning (pivot, rate, a half length a door can have) in min_age detections in a row; a
+    // Turning (pivot, rate, a half length a door can have) in kLineConfirm detections in a row; a
     // track coasting since then is still reported.
-    if (t.confirmed < config_.min_age) continue;
+    if (t.confirmed < kLineConfirm) continue;
     if (config_.free_lag > 0 && config_.evidence_scans > 0 && t.evidence == 0) continue;
     const double dx = t.px - pose_.x, dy = t.py - pose_.y;
     rotating_.push_back({c * dx + s * dy, -s * dx + c * dy, t.angle - pose_.yaw, t.rate, t.half});

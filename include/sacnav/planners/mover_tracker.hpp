@@ -30,7 +30,7 @@
 // track's lines so far (least squares, older lines fading), defined once they span enough angle;
 // the half length is the farthest a point has been seen from the pivot along the line. A wall
 // seen from a moving robot keeps its angle in the odometry frame, so only a turning line gets a
-// rate. A line track counts as rotating once, in `min_age` detections in a row, it had a pivot,
+// rate. A line track counts as rotating once, in 3 detections in a row, it had a pivot,
 // a rate of at least `line_min_rate` and a half length within line_max_extent, and (as for
 // movers) it had free-space evidence within `evidence_scans` scans; it is still reported while
 // it coasts (up to 1.5 s without a detection: a door seen edge on).
