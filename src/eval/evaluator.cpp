@@ -29,7 +29,9 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
   }
   const auto& modes = global_plan_modes();
   if (std::find(modes.begin(), modes.end(), config.global_plan) == modes.end()) {
-    fail("global_plan", config.global_plan, "must be none, shortest, explored or mapped");
+    std::string rule = "must be one of";
+    for (const std::string& m : modes) rule += " " + m;
+    fail("global_plan", config.global_plan, rule);
   }
   if (!(config.plan_clearance >= 0.0 && config.plan_clearance <= 1.0)) {
     fail("plan_clearance", std::to_string(config.plan_clearance), "must be in [0, 1] m");

@@ -12,10 +12,10 @@ namespace sacnav {
 namespace {
 
 // Line tracks (rotating segments). Their angle filter: detection noise (rad, a 1 m line) and rate
-// change
-// (rad/s^2); association: angle gate (rad) and the largest distance (m) of a detection's centroid
-// from the track's line; the pivot's sums fade by kLineFade per scan and give a pivot once their
-// smaller eigenvalue reaches kLinePivotSpread (about the squared angle spread times the scans).
+// change (rad/s^2); association: angle gate (rad) and the largest distance (m) of a detection's
+// centroid from the track's line; the pivot's sums fade by kLineFade per scan and give a pivot once
+// their smaller eigenvalue reaches kLinePivotSpread (about the squared angle spread times the
+// scans).
 constexpr double kLineAngleNoise = 0.03;
 constexpr double kLineAccelNoise = 2.0;
 constexpr double kLineGate = 0.35;
@@ -363,27 +363,25 @@ void MoverTracker::detect(const double* ranges) {
     };
     const int before = wraps_ ? (first + n - 1) % n : first - 1;
     const int after = wraps_ ? (end + 1) % n : end + 1;
-    if (config_.line_max_extent > 0.0 && len >= config_.line_min_points) {
-      bool moved = false;
-      for (int j = 0; j < len && !moved; ++j) moved = moved_[(first + j) % n] != 0;
-      add_line_detection(first, len, moved);
-    }
-    if (len >= config_.min_points && extent <= config_.max_extent && behind(before, first) &&
-        behind(after, end)) {
-      bool moved = false;
-      for (int j = 0; j < len && !moved; ++j) moved = moved_[(first + j) % n] != 0;
-      add_detection(first, len, moved);
-      continue;
-    }
-    // Not a small object on its own (touching a wall or another obstacle): the run of points
-    // that lie where the older scan saw through, if small enough.
+    // The run [a, b] of the segment's points that lie where the older scan saw through.
     int a = -1, b = -1;
     for (int j = 0; j < len; ++j) {
       if (!moved_[(first + j) % n]) continue;
       if (a < 0) a = j;
       b = j;
     }
-    if (a < 0 || b - a + 1 < config_.min_points) continue;
+    const bool moved = a >= 0;
+    if (config_.line_max_extent > 0.0 && len >= config_.line_min_points) {
+      add_line_detection(first, len, moved);
+    }
+    if (len >= config_.min_points && extent <= config_.max_extent && behind(before, first) &&
+        behind(after, end)) {
+      add_detection(first, len, moved);
+      continue;
+    }
+    // Not a small object on its own (touching a wall or another obstacle): the run of points in
+    // formerly free space, if small enough.
+    if (!moved || b - a + 1 < config_.min_points) continue;
     const int fa = (first + a) % n, fb = (first + b) % n;
     if (std::hypot(px_[fa] - px_[fb], py_[fa] - py_[fb]) > config_.max_extent) continue;
     add_detection(fa, b - a + 1, true);
@@ -465,10 +463,7 @@ void MoverTracker::start_line(LineTrack& t, const LineDetection& d) const {
   t.p00 = kLineAngleNoise * kLineAngleNoise;
   t.p11 = 1.0;  // any rate up to about 2 rad/s
   t.evidence = d.moved ? config_.evidence_scans : 0;
-  t.age = 1;
-  correct_line(t, d, d.angle);
-  t.angle = d.angle;
-  t.rate = 0.0;
+  correct_line(t, d, d.angle);  // no innovation: only the covariance and the pivot's sums
 }
 
 void MoverTracker::correct_line(LineTrack& t, const LineDetection& d, double measured) const {
@@ -541,7 +536,6 @@ void MoverTracker::update_lines(double dt) {
       const LineDetection& d = line_detections_[match[i]];
       correct_line(t, d, t.angle + line_difference(d.angle, t.angle));
       t.missed = 0;
-      ++t.age;
       t.evidence = d.moved ? config_.evidence_scans : std::max(0, t.evidence - 1);
       const bool turning = t.pivot_ok && std::abs(t.rate) >= config_.line_min_rate &&
                            t.half <= config_.line_max_extent;

@@ -161,7 +161,7 @@ class MoverTracker {
     double px{0.0}, py{0.0};  ///< pivot (valid: pivot_ok)
     double half{0.0};
     bool pivot_ok{false};
-    int age{0}, missed{0}, evidence{0};
+    int missed{0}, evidence{0};
     int confirmed{0};  ///< detections in a row with a pivot, a rate and a door's half length
   };
   void start(Track& t, const Detection& d) const;

@@ -318,26 +318,31 @@ float lane_sum(int n, Term term) {
   return ((lane[0] + lane[1]) + (lane[2] + lane[3])) + ((lane[4] + lane[5]) + (lane[6] + lane[7]));
 }
 
+// Units [u0, u1) of z = bias (each row), then z += x W (row-major x W is column-major W^T x^T):
+// the rows of the column-major W and of z (row stride layer.out) from u0 on.
+void affine_units(const Layer& layer, const float* x, float* z, int rows, int u0, int u1) {
+  const int units = layer.out, width = u1 - u0;
+  const float* bias = layer.b.data_ptr<float>() + u0;
+  for (int r = 0; r < rows; ++r) {
+    std::memcpy(z + static_cast<std::size_t>(r) * units + u0, bias, sizeof(float) * width);
+  }
+  gemm('n', 'n', width, rows, layer.in, layer.w.data_ptr<float>() + u0, units, x, layer.in, 1.0f,
+       z + u0, units);
+}
+
 }  // namespace
 
 void forward_layer_units(const Layer& layer, bool hidden, Activations& act, int l,
                          std::int64_t rows, int u0, int u1) {
   SACNAV_DEMAND(!layer.normalized() && 0 <= u0 && u0 <= u1 && u1 <= layer.out);
   if (u0 == u1) return;
-  const int units = layer.out, width = u1 - u0, n = static_cast<int>(rows);
-  // Columns [u0, u1) of z = bias + x W: the same product as forward_blas()'s with the rows of
-  // the column-major W (and of z) from u0 on, leading dimensions unchanged.
-  float* z = rows_of(act.h[l + 1], 0) + u0;
-  const float* bias = layer.b.data_ptr<float>() + u0;
-  for (int r = 0; r < n; ++r) {
-    std::memcpy(z + static_cast<std::size_t>(r) * units, bias, sizeof(float) * width);
-  }
-  gemm('n', 'n', width, n, layer.in, layer.w.data_ptr<float>() + u0, units, rows_of(act.h[l], 0),
-       layer.in, 1.0f, z, units);
+  const int units = layer.out, n = static_cast<int>(rows);
+  float* z = rows_of(act.h[l + 1], 0);
+  affine_units(layer, rows_of(act.h[l], 0), z, n, u0, u1);
   if (!hidden) return;
   for (int r = 0; r < n; ++r) {
     float* h = z + static_cast<std::size_t>(r) * units;
-    for (int j = 0; j < width; ++j) h[j] = h[j] < 0.0f ? 0.0f : h[j];
+    for (int j = u0; j < u1; ++j) h[j] = h[j] < 0.0f ? 0.0f : h[j];
   }
 }
 
@@ -347,15 +352,9 @@ void forward_blas(const std::vector<Layer>& net, Activations& act, std::int64_t 
   for (int l = 0; l < layers; ++l) {
     const Layer& layer = net[l];
     const int units = layer.out;
-    // z = bias (each row), then z += x W (row-major x W is column-major W^T x^T); z goes to the
-    // output, or for a normalized layer to the LayerNorm buffer.
+    // z = bias + x W into the output, or for a normalized layer into the LayerNorm buffer.
     float* z = rows_of(layer.normalized() ? act.normalized[l + 1] : act.h[l + 1], 0);
-    const float* bias = layer.b.data_ptr<float>();
-    for (int r = 0; r < n; ++r) {
-      std::memcpy(z + static_cast<std::size_t>(r) * units, bias, sizeof(float) * units);
-    }
-    gemm('n', 'n', units, n, layer.in, layer.w.data_ptr<float>(), units, rows_of(act.h[l], 0),
-         layer.in, 1.0f, z, units);
+    affine_units(layer, rows_of(act.h[l], 0), z, n, 0, units);
     float* out = rows_of(act.h[l + 1], 0);
     if (layer.normalized()) {
       // LayerNorm per row (see forward_aten): x^ = (z - mean) rstd in place, rstd kept, then
