@@ -11,6 +11,14 @@
 shield: {enabled: true, horizon: 0.3, margin: 0.03, steer_samples: 21, steer_weight: 1.0,
          recovery_after: 10}
 plan_sight_margin: 0.05
+# plan_sight_narrow_margin 0.025 (2026-12-25): inside a passage narrower than 2 x (0.105 + 0.05) m
+# no plan point keeps plan_sight_margin, and the sub-goal was the plain lookahead point past the
+# passage's walls (the robot turned back at 0.30 m gaps of cellular worlds); now the farthest
+# point that keeps 0.025 m. Validation only (seed 2000), goals: known-map plan, cellular 320
+# episodes 306 -> 313 (0.015: 311, 0.03: 310, 0.035: 311, 0.04: 310, 0: 310), the 360 episodes
+# 357 -> 358; explored plan 287 -> 289 and 353 -> 353. Not in deploy-movers.yaml: on the 480
+# dynamic validation episodes collisions 26 -> 30 (mapped), 31 -> 34 (explored).
+plan_sight_narrow_margin: 0.025
 # plan_clearance 0.07 (0.1, the default, until 2026-12-24): the metres both plans (shortest,
 # explored) keep beyond the radius where the world allows; chosen on the validation worlds
 # (360 episodes, seed 2000; explored: 350 -> 351 goals, SPL 0.844 -> 0.864; shortest 352 -> 353,

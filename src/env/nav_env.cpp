@@ -218,11 +218,11 @@ const Observation& NavEnv::reset() {
 }
 
 void NavEnv::set_global_plan(const std::vector<Vec2>& points, double lookahead,
-                             double min_lookahead, double sight_margin) {
+                             double min_lookahead, PlanSight sight) {
   explored_active_ = false;
   replan_ = nullptr;
   plan_.set_plan(points);
-  follow_plan(lookahead, min_lookahead, sight_margin);
+  follow_plan(lookahead, min_lookahead, sight);
 }
 
 namespace {
@@ -238,11 +238,11 @@ void NavEnv::watch_global_plan(int stuck_steps, Replanner replan) {
   plan_progress_.set_plan(plan_.points(), kWatchSpacing);
 }
 
-void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_margin) {
+void NavEnv::follow_plan(double lookahead, double min_lookahead, PlanSight sight) {
   SACNAV_DEMAND(lookahead > 0.0 && min_lookahead >= 0.0);
   plan_lookahead_ = lookahead;
   plan_min_lookahead_ = std::min(min_lookahead, lookahead);
-  plan_sight_margin_ = sight_margin;
+  plan_sight_ = sight;
   hit_x_.resize(state_.ranges.size());
   hit_y_.resize(state_.ranges.size());
   // The episode's first observation now shows the sub-goal.
@@ -252,7 +252,7 @@ void NavEnv::follow_plan(double lookahead, double min_lookahead, double sight_ma
 }
 
 void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
-                               double min_lookahead, double sight_margin, bool known_static_map) {
+                               double min_lookahead, PlanSight sight, bool known_static_map) {
   const Scenario& s = *scenario_;
   if (!explored_ || !explored_->made_for(s.arena_width, s.arena_height, s.robot.radius, planner)) {
     explored_ =
@@ -262,7 +262,7 @@ void NavEnv::set_explored_plan(const ExploredPlanConfig& planner, double lookahe
   if (known_static_map) explored_->mark_static(s);
   explored_active_ = true;
   replan_ = nullptr;
-  follow_plan(lookahead, min_lookahead, sight_margin);
+  follow_plan(lookahead, min_lookahead, sight);
 }
 
 int NavEnv::scan_hits() {
@@ -298,10 +298,12 @@ void NavEnv::update_observation(int hits) {
             : plan_lookahead_;
     const Vec2 p{state_.pose.x, state_.pose.y};
     Vec2 target;
-    if (plan_sight_margin_ >= 0.0) {
+    if (plan_sight_.margin >= 0.0) {
       if (hits < 0) hits = scan_hits();
-      target = plan_.subgoal_in_sight(p, lookahead, hit_x_.data(), hit_y_.data(), hits,
-                                      scenario_->robot.radius + plan_sight_margin_);
+      target = plan_.subgoal_in_sight(
+          p, lookahead, hit_x_.data(), hit_y_.data(), hits,
+          scenario_->robot.radius + plan_sight_.margin,
+          plan_sight_.narrow >= 0.0 ? scenario_->robot.radius + plan_sight_.narrow : -1.0);
     } else {
       target = plan_.subgoal(p, lookahead);
     }

@@ -131,9 +131,20 @@ Vec2 PlanFollower::subgoal(Vec2 p, double lookahead, double window) {
 }
 
 Vec2 PlanFollower::subgoal_in_sight(Vec2 p, double lookahead, const double* x, const double* y,
-                                    int n, double clearance) {
-  return visible_subgoal(p, lookahead,
-                         [&](Vec2 q) { return line_clear_of_points(p, q, x, y, n, clearance); });
+                                    int n, double clearance, double narrow_clearance) {
+  const Vec2 far = subgoal(p, lookahead, 2.0);
+  Vec2 q = far;
+  if (farthest_visible(
+          lookahead, far, [&](Vec2 v) { return line_clear_of_points(p, v, x, y, n, clearance); },
+          0.05, q)) {
+    return q;
+  }
+  if (narrow_clearance >= 0.0 && narrow_clearance < clearance) {
+    farthest_visible(
+        lookahead, far,
+        [&](Vec2 v) { return line_clear_of_points(p, v, x, y, n, narrow_clearance); }, 0.05, q);
+  }
+  return q;
 }
 
 int scan_hit_points(Pose2 pose, const double* ranges, const double* beam_cos,

@@ -70,6 +70,10 @@ void validate_eval_config(const EvalConfig& config, const std::string& source) {
     fail("plan_sight_margin", std::to_string(config.plan_sight_margin),
          "must be at most 1 m (negative: off)");
   }
+  if (!(config.plan_sight_narrow_margin <= 1.0)) {
+    fail("plan_sight_narrow_margin", std::to_string(config.plan_sight_narrow_margin),
+         "must be at most 1 m (negative: off)");
+  }
 }
 
 const std::vector<std::string>& global_plan_modes() {
@@ -244,14 +248,15 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
                                 : std::min(explored.narrow, config.plan_clearance);
           explored.stuck_steps = config.plan_stuck_steps;
           e.set_explored_plan(explored, config.plan_lookahead, config.plan_min_lookahead,
-                              config.plan_sight_margin, config.global_plan == "mapped");
+                              {config.plan_sight_margin, config.plan_sight_narrow_margin},
+                              config.global_plan == "mapped");
           return;
         }
         // The plan keeps plan_clearance beyond the robot radius where the world allows.
         plan = planner->plan({e.start().x, e.start().y}, e.goal());
         if (!plan.found) return;
         e.set_global_plan(plan.points, config.plan_lookahead, config.plan_min_lookahead,
-                          config.plan_sight_margin);
+                          {config.plan_sight_margin, config.plan_sight_narrow_margin});
         if (config.plan_stuck_steps == 0) return;
         // Progress watch: plan again from where the robot stands with the passages it failed
         // to pass closed (0.1 m discs, as the explored map marks them); where that finds no

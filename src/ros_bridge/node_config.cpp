@@ -62,6 +62,10 @@ void validate_planner_node_config(const PlannerNodeConfig& c, const std::string&
     reject(source, "plan_sight_margin", std::to_string(c.plan_sight_margin),
            "must be at most 1 m (negative: off)");
   }
+  if (!(c.plan_sight_narrow_margin <= 1.0)) {
+    reject(source, "plan_sight_narrow_margin", std::to_string(c.plan_sight_narrow_margin),
+           "must be at most 1 m (negative: off)");
+  }
   if (c.global_plan != "topic" && c.global_plan != "explored") {
     reject(source, "global_plan", "'" + c.global_plan + "'", "must be topic or explored");
   }

@@ -190,6 +190,37 @@ TEST(PlanFollower, VisibleSubgoalPullsBackToWhatCanBeReachedStraight) {
   EXPECT_NEAR(g.y, 0.5, 1e-9);
 }
 
+TEST(PlanFollower, SubgoalInSightInsideAPassageNarrowerThanTheMarginKeepsTheNarrowOne) {
+  // A plan through a passage 0.30 m wide (walls of points at y = +-0.15 for x in [0.5, 0.8]) that
+  // turns left 0.2 m past it. Inside it no straight line keeps 0.155 m from the walls (radius
+  // 0.105 + margin 0.05), so the sub-goal was the plain lookahead point past the turn, into the
+  // wall; with a narrow margin of 0.025 m (0.13 m) it is the farthest point along the passage.
+  std::vector<double> x, y;
+  for (double px = 0.5; px <= 0.8 + 1e-9; px += 0.01) {
+    for (const double py : {-0.15, 0.15}) x.push_back(px), y.push_back(py);
+  }
+  const int n = static_cast<int>(x.size());
+  const auto aim = [&](double clearance, double narrow) {
+    PlanFollower f;
+    f.set_plan({{0, 0}, {1, 0}, {1, 2}});
+    return f.subgoal_in_sight({0.55, 0.0}, 1.0, x.data(), y.data(), n, clearance, narrow);
+  };
+  const Vec2 wide = aim(0.155, -1.0);
+  EXPECT_NEAR(wide.x, 1.0, 1e-9);
+  EXPECT_NEAR(wide.y, 0.55, 1e-9);  // the lookahead point: the line to it cuts the wall
+  EXPECT_FALSE(line_clear_of_points({0.55, 0.0}, wide, x.data(), y.data(), n, 0.13));
+  EXPECT_NEAR(aim(0.155, 0.155).y, 0.55, 1e-9);  // a narrow margin not below: no second try
+  const Vec2 narrow = aim(0.155, 0.13);
+  EXPECT_GT(narrow.x, 0.95);
+  EXPECT_LT(narrow.y, 0.1);
+  EXPECT_TRUE(line_clear_of_points({0.55, 0.0}, narrow, x.data(), y.data(), n, 0.13));
+  // Where a line keeps the wide margin (before the passage) the narrow one is not used.
+  PlanFollower f;
+  f.set_plan({{0, 0}, {1, 0}, {1, 2}});
+  const Vec2 before = f.subgoal_in_sight({0.0, 0.0}, 1.0, x.data(), y.data(), n, 0.155, 0.13);
+  EXPECT_LT(before.x, 0.5);  // stops at the mouth
+}
+
 TEST(NavEnvPlan, LineOfSightSubgoalDoesNotAimThroughTheCorner) {
   // A wall corner the plan turns around: from (-1, 0) right to (0.5, 0), then up to (0.5, 1.5).
   // The box fills x < 0.3, y > 0.25: the line to the point 1.5 m ahead cuts through it.

@@ -400,6 +400,16 @@ TEST(EvalConfig, BadValuesAreInputErrors) {
   c = EvalConfig{};
   c.plan_narrow_clearance = {0.05, 0.035};
   validate_eval_config(c, "f.yaml");
+  for (const double margin : {2.0, std::nan("")}) {
+    c = EvalConfig{};
+    c.plan_sight_narrow_margin = margin;
+    try {
+      validate_eval_config(c, "f.yaml");
+      FAIL() << margin;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("plan_sight_narrow_margin"), std::string::npos);
+    }
+  }
 }
 
 TEST(EvalConfig, YamlRoundTrip) {

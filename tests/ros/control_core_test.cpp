@@ -430,6 +430,14 @@ TEST(ControlCorePlan, LineOfSightSubgoalStaysWhereTheScanShowsAClearLine) {
                    }(),
                    "node.yaml"),
                InputError);
+  EXPECT_THROW(validate_planner_node_config(
+                   [] {
+                     PlannerNodeConfig c;
+                     c.plan_sight_narrow_margin = std::nan("");
+                     return c;
+                   }(),
+                   "node.yaml"),
+               InputError);
 }
 
 }  // namespace

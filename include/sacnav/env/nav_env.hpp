@@ -140,12 +140,13 @@ class NavEnv {
   /// real goal and the reward still measures the approach to it. reset() clears the plan.
   /// `min_lookahead` > 0 scales the lookahead with speed (Nav2's regulated pure pursuit):
   /// max(min_lookahead, lookahead * v / v_max), so a robot slowed at a corner aims at the plan
-  /// near it instead of past the corner; 0 keeps it fixed. `sight_margin` >= 0 keeps the
-  /// sub-goal in line of sight (PlanFollower::visible_subgoal): the farthest point within the
-  /// lookahead that the robot disc can drive straight to keeping `sight_margin` metres beyond its
-  /// radius from every hit point of the current scan; < 0: off.
+  /// near it instead of past the corner; 0 keeps it fixed. `sight.margin` >= 0 keeps the
+  /// sub-goal in line of sight (PlanFollower::subgoal_in_sight): the farthest point within the
+  /// lookahead that the robot disc can drive straight to keeping `sight.margin` metres beyond its
+  /// radius from every hit point of the current scan (where none can, `sight.narrow` metres if
+  /// >= 0); < 0: off.
   void set_global_plan(const std::vector<Vec2>& points, double lookahead,
-                       double min_lookahead = 0.0, double sight_margin = -1.0);
+                       double min_lookahead = 0.0, PlanSight sight = {});
   /// Asked for a new plan (metres, `robot` first, goal last) from `robot` with the passage at
   /// `ahead` taken as closed; false: keep the current plan.
   using Replanner = std::function<bool(Vec2 robot, Vec2 ahead, std::vector<Vec2>& path)>;
@@ -163,11 +164,11 @@ class NavEnv {
   /// unseen space taken as free; whenever a newly seen obstacle blocks the plan it plans again from
   /// the robot's pose (no path: the observation shows the real goal until one is found). The
   /// sub-goal then follows the plan as with set_global_plan (same `lookahead`, `min_lookahead`,
-  /// `sight_margin`). reset() turns it off.
+  /// `sight`). reset() turns it off.
   /// `known_static_map`: the map starts with the scenario's static obstacles marked
   /// (ExploredPlanner::mark_static; `--global-plan mapped`).
   void set_explored_plan(const ExploredPlanConfig& planner, double lookahead,
-                         double min_lookahead = 0.0, double sight_margin = -1.0,
+                         double min_lookahead = 0.0, PlanSight sight = {},
                          bool known_static_map = false);
   const PlanFollower& plan() const { return plan_; }
   /// The explored-map planner of this episode, or null (set_explored_plan).
@@ -201,7 +202,7 @@ class NavEnv {
   /// hit_x_/hit_y_ (scan_hits() this step), else they are computed where the sub-goal needs them.
   void update_observation(int hits = -1);
   /// The sub-goal settings of set_global_plan / set_explored_plan, then the first observation.
-  void follow_plan(double lookahead, double min_lookahead, double sight_margin);
+  void follow_plan(double lookahead, double min_lookahead, PlanSight sight);
   /// The current scan's hit points into hit_x_/hit_y_ (world frame); returns their count.
   int scan_hits();
   /// With an explored plan: marks the scan and plans again where it is blocked; returns the
@@ -217,7 +218,7 @@ class NavEnv {
   PlanFollower plan_;
   double plan_lookahead_{1.0};
   double plan_min_lookahead_{0.0};     ///< metres; 0: fixed lookahead
-  double plan_sight_margin_{-1.0};     ///< metres; < 0: the sub-goal need not be in line of sight
+  PlanSight plan_sight_;               ///< margin < 0: the sub-goal need not be in line of sight
   std::vector<double> hit_x_, hit_y_;  ///< the scan's hit points, world frame (line of sight)
   std::unique_ptr<ExploredPlanner> explored_;  ///< made by set_explored_plan, reused if it fits
   bool explored_active_{false};

@@ -10,6 +10,15 @@
 
 namespace sacnav {
 
+/// Metres beyond the robot radius that a sub-goal in the scan's line of sight keeps
+/// (PlanFollower::subgoal_in_sight): `margin` (< 0: the sub-goal need not be in sight), and where
+/// no point along the lookahead keeps that much, `narrow` (< 0: no second try).
+struct PlanSight {
+  PlanSight(double margin_ = -1.0, double narrow_ = -1.0) : margin(margin_), narrow(narrow_) {}
+  double margin;
+  double narrow;
+};
+
 class PlanFollower {
  public:
   /// Takes a path (metres, start first, goal last; >= 1 point, finite). Allocates beyond the
@@ -36,18 +45,18 @@ class PlanFollower {
   Vec2 visible_subgoal(Vec2 p, double lookahead, Visible&& visible, double step = 0.05,
                        double window = 2.0) {
     const Vec2 far = subgoal(p, lookahead, window);
-    for (double s = lookahead; s > 0.0; s -= step) {
-      const Vec2 q = s == lookahead ? far : point_at(progress_ + s);
-      if (visible(q)) return q;
-    }
-    return far;
+    Vec2 q = far;
+    return farthest_visible(lookahead, far, visible, step, q) ? q : far;
   }
 
   /// visible_subgoal() judged on points (world frame, e.g. scan_hit_points()): a point is
   /// visible when the robot disc, driven straight to it, keeps `clearance` metres (centre to
-  /// point) from every one of them (line_clear_of_points).
+  /// point) from every one of them (line_clear_of_points). Where no point keeps that much (a
+  /// passage narrower than twice `clearance`, which a plan may take when nothing wider leads to
+  /// the goal), the farthest that keeps `narrow_clearance` (e.g. the robot radius; < 0 or >=
+  /// clearance: no second try) rather than the lookahead point past the passage's walls.
   Vec2 subgoal_in_sight(Vec2 p, double lookahead, const double* x, const double* y, int n,
-                        double clearance);
+                        double clearance, double narrow_clearance = -1.0);
 
   /// Metres of path from its start to the last projection.
   double progress() const { return progress_; }
@@ -55,6 +64,20 @@ class PlanFollower {
   const std::vector<Vec2>& points() const { return points_; }
 
  private:
+  /// The farthest point within `lookahead` of the projection, tried every `step` metres from the
+  /// lookahead point (`far`) back, for which `visible(point)` holds, in `out`; false if none.
+  template <class Visible>
+  bool farthest_visible(double lookahead, Vec2 far, Visible&& visible, double step,
+                        Vec2& out) const {
+    for (double s = lookahead; s > 0.0; s -= step) {
+      const Vec2 q = s == lookahead ? far : point_at(progress_ + s);
+      if (visible(q)) {
+        out = q;
+        return true;
+      }
+    }
+    return false;
+  }
   Vec2 point_at(double s) const;
   std::vector<Vec2> points_;
   std::vector<double> cumulative_;  ///< metres from the start to each point

@@ -49,6 +49,9 @@ struct EvalConfig {
   /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
   /// (NavEnv::set_global_plan), < 0: off.
   double plan_sight_margin{-1.0};
+  /// Metres beyond the robot radius; >= 0: where no sub-goal keeps plan_sight_margin (a passage
+  /// narrower than the robot and twice that), the farthest that keeps this; < 0: off.
+  double plan_sight_narrow_margin{-1.0};
   SafetyShieldConfig shield;  ///< collision monitor after the policy (off by default)
 
   void visit(FieldVisitor& v) {
@@ -67,6 +70,7 @@ struct EvalConfig {
     v.field("plan_stuck_steps", plan_stuck_steps, "steps (0 = off)");
     v.field("plan_min_lookahead", plan_min_lookahead, "m (0 = fixed lookahead)");
     v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
+    v.field("plan_sight_narrow_margin", plan_sight_narrow_margin, "m (< 0 = off)");
     v.section("shield", shield);
   }
 };

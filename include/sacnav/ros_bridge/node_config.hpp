@@ -43,6 +43,9 @@ struct PlannerNodeConfig {
   /// Metres beyond the robot radius; >= 0: the sub-goal stays in the scan's line of sight
   /// (PlanFollower::visible_subgoal), < 0: off.
   double plan_sight_margin{-1.0};
+  /// Metres beyond the robot radius; >= 0: where no sub-goal keeps plan_sight_margin, the
+  /// farthest that keeps this (PlanFollower::subgoal_in_sight); < 0: off.
+  double plan_sight_narrow_margin{-1.0};
   /// Where the sub-goal comes from: "topic" (a nav_msgs/Path on plan_topic when one is published,
   /// else the goal itself) or "explored" (the node's own plan on a map of its scans in the
   /// odometry frame, re-planned when a newly seen obstacle blocks it, as `sacnav eval
@@ -78,6 +81,7 @@ struct PlannerNodeConfig {
     v.field("plan_topic", plan_topic);
     v.field("plan_lookahead", plan_lookahead, "m");
     v.field("plan_sight_margin", plan_sight_margin, "m (< 0 = off)");
+    v.field("plan_sight_narrow_margin", plan_sight_narrow_margin, "m (< 0 = off)");
     v.choice("global_plan", global_plan, {"topic", "explored"});
     v.field("explored_map_margin", explored_map_margin, "m");
     v.field("explored_plan_topic", explored_plan_topic);
