@@ -44,6 +44,8 @@ def summary_row(summary):
         "collision": a["collision"],
         "timeout": a["timeout"],
         "spl": a["spl"],
+        # Episodes no path reaches keeping the collision reading (eval.json since 2026-12-25).
+        "not_drivable": a.get("not_drivable"),
     }
 
 
@@ -130,17 +132,18 @@ def table(args):
             if fam not in families and fam != "all":
                 families.append(fam)
     families.append("all")
-    print("| family | planner | episodes | success | collision | timeout | SPL |")
-    print("|---|---|---|---|---|---|---|")
+    print("| family | planner | episodes | success | collision | timeout | SPL | not drivable |")
+    print("|---|---|---|---|---|---|---|---|")
     for fam in families:
         for name, groups in results:
             g = groups.get(fam)
             if g is None:
-                print(f"| {fam} | {name} | - | - | - | - | - |")
+                print(f"| {fam} | {name} | - | - | - | - | - | - |")
                 continue
             print(f"| {fam} | {name} | {g['episodes']} | {cell(g['success'])} | "
                   f"{cell(g['collision'])} | {cell(g['timeout'])} | "
-                  f"{g['spl']['mean']:.3f} [{g['spl']['ci_low']:.3f}, {g['spl']['ci_high']:.3f}] |")
+                  f"{g['spl']['mean']:.3f} [{g['spl']['ci_low']:.3f}, {g['spl']['ci_high']:.3f}] | "
+                  f"{'-' if g['not_drivable'] is None else g['not_drivable']} |")
 
 
 def load_groups(path):

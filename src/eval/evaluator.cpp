@@ -152,6 +152,7 @@ EvalSummary summarize_episodes(const std::vector<const EpisodeMetrics*>& episode
     collisions += m->outcome == Outcome::kCollision;
     collisions_moving += m->outcome == Outcome::kCollision && m->collision_moving;
     timeouts += m->outcome == Outcome::kTimeout;
+    summary.not_drivable += !std::isfinite(m->drivable_path_length);
     clearance.push_back(m->min_clearance);
     barn.push_back(m->barn_score);
     spl.push_back(m->spl);
@@ -207,6 +208,10 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
   Rng bootstrap = master.split();
 
   const ShortestPathGraph graph(*scenario, scenario->robot.radius, 0.0);
+  // Paths along which no reading falls below the collision threshold (the centre keeps c_o).
+  const double collision_distance =
+      std::max(scenario->robot.radius, env_config.reward.obstacle_threshold);
+  const ShortestPathGraph drivable(*scenario, collision_distance, 0.0);
   check_shield_margin(config.shield, scenario->robot.radius, env_config.reward.obstacle_threshold,
                       "evaluation config");
   std::unique_ptr<GlobalPlanner> planner;
@@ -292,6 +297,8 @@ EvalResult evaluate(std::shared_ptr<const Scenario> scenario, Policy& policy,
       record.goal = record.trajectory.goal;
       reference.shortest_path_length =
           graph.find({record.start.x, record.start.y}, record.goal).length;
+      reference.drivable_path_length =
+          drivable.find({record.start.x, record.start.y}, record.goal).length;
       record.metrics =
           compute_episode_metrics(*scenario, record.trajectory, reference, scenario->sim.dt);
       if (!config.record_trajectories) record.trajectory = Trajectory{};
@@ -338,6 +345,7 @@ json to_json(const EvalSummary& s) {
           {"collision", to_json(s.collision)},
           {"collision_moving", to_json(s.collision_moving)},
           {"timeout", to_json(s.timeout)},
+          {"not_drivable", s.not_drivable},
           {"path_steps", to_json(s.path_steps)},
           {"path_length", to_json(s.path_length)},
           {"time_to_goal", to_json(s.time_to_goal)},
@@ -364,6 +372,7 @@ json to_json(const EpisodeMetrics& m) {
           {"mean_abs_angular_jerk", m.mean_abs_angular_jerk},
           {"min_clearance", m.min_clearance},
           {"shortest_path_length", m.shortest_path_length},
+          {"drivable_path_length", m.drivable_path_length},
           {"reference_length", m.reference_length},
           {"path_length_ratio", m.path_length_ratio},
           {"optimal_time", m.optimal_time},

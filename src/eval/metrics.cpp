@@ -128,6 +128,7 @@ EpisodeMetrics compute_episode_metrics(const Scenario& scenario, const Trajector
   // Reference path: to the goal region, i.e. the shortest path less the goal tolerance.
   const bool success = trajectory.outcome == Outcome::kGoal;
   m.shortest_path_length = reference.shortest_path_length;
+  m.drivable_path_length = reference.drivable_path_length;
   m.reference_length =
       std::isfinite(reference.shortest_path_length)
           ? std::max(0.0, reference.shortest_path_length - reference.goal_tolerance)

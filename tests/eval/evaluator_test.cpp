@@ -115,6 +115,35 @@ TEST(Evaluate, StraightPolicyOnTheFixedPairScoresTheOptimum) {
   EXPECT_TRUE(std::isnan(r.sampled.success.rate));
 }
 
+TEST(Evaluate, GoalsOnlyBeyondAGapNarrowerThanTheCollisionReadingAreNotDrivable) {
+  // A wall across the arena at x = 0 with one gap: 0.24 m is wider than the robot (0.21 m) but
+  // narrower than twice the collision reading c_o = 0.13 m, so the shortest path exists and no
+  // path along which every reading stays >= c_o does; 0.30 m leaves one.
+  const auto wall_with_gap = [](double gap) {
+    const double h = 2.0 - gap / 2.0;
+    const std::string half = std::to_string(h);
+    const std::string y = std::to_string(gap / 2.0 + h / 2.0);
+    return scene("[{box: {x: 0.0, y: " + y + ", width: 0.1, height: " + half +
+                 "}}, {box: {x: 0.0, y: -" + y + ", width: 0.1, height: " + half + "}}]");
+  };
+  StraightPolicy policy(0.34);
+  EvalConfig config;
+  config.fixed_episodes = 1;
+  config.sampled_episodes = 0;
+  const EvalResult narrow = evaluate(wall_with_gap(0.24), policy, EnvConfig{}, config);
+  EXPECT_NEAR(narrow.episodes[0].metrics.shortest_path_length, 2.0, 1e-9);
+  EXPECT_TRUE(std::isinf(narrow.episodes[0].metrics.drivable_path_length));
+  EXPECT_EQ(narrow.all.not_drivable, 1);
+  const EvalResult wide = evaluate(wall_with_gap(0.30), policy, EnvConfig{}, config);
+  EXPECT_NEAR(wide.episodes[0].metrics.drivable_path_length, 2.0, 1e-9);
+  EXPECT_EQ(wide.all.not_drivable, 0);
+  // A collision reading below the radius leaves the radius as the distance kept.
+  EnvConfig touching;
+  touching.reward.obstacle_threshold = 0.05;
+  const EvalResult radius = evaluate(wall_with_gap(0.24), policy, touching, config);
+  EXPECT_NEAR(radius.episodes[0].metrics.drivable_path_length, 2.0, 1e-9);
+}
+
 TEST(Summary, SplAveragesOverEveryEpisodeWithFailuresAsZero) {
   EpisodeMetrics good, slow, crash;
   good.outcome = slow.outcome = Outcome::kGoal;

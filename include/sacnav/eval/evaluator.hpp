@@ -95,6 +95,9 @@ struct EvalSummary {
   ProportionSummary collision;         ///< outcome = collision
   ProportionSummary collision_moving;  ///< collision involving a moving obstacle (a subset)
   ProportionSummary timeout;           ///< outcome = timeout
+  /// Episodes whose goal no path reaches keeping the collision reading c_o from every obstacle
+  /// (EpisodeMetrics::drivable_path_length infinite): reachable for the robot's radius only.
+  int not_drivable{0};
   // Over successful episodes only:
   SampleSummary path_steps;             ///< steps
   SampleSummary path_length;            ///< metres

@@ -34,6 +34,11 @@ struct MetricsReference {
   /// Metres: shortest collision-free path from start to goal with obstacles inflated by the robot
   /// radius (see shortest_path.hpp); +infinity when the goal is unreachable.
   double shortest_path_length{0.0};
+  /// Metres: the same with obstacles inflated by the collision reading (EnvConfig's
+  /// obstacle_threshold, c_o) where that exceeds the radius: the shortest path along which no
+  /// reading ends the episode; +infinity when none exists (a gap wider than the robot but
+  /// narrower than 2 c_o is the only way), so no planner can reach the goal without a collision.
+  double drivable_path_length{0.0};
   double goal_tolerance{0.2};  ///< metres: the episode ends when the centre is this close
   double v_max{0.34};          ///< m/s: the robot's top speed, for the optimal time
   double robot_radius{0.105};  ///< metres
@@ -54,6 +59,7 @@ struct EpisodeMetrics {
   double min_clearance{
       0.0};  ///< metres from the robot's surface to the nearest surface (<= 0: contact)
   double shortest_path_length{0.0};  ///< metres, start to goal (copied from the reference)
+  double drivable_path_length{0.0};  ///< metres, +inf: no path keeps c_o (from the reference)
   double reference_length{0.0};      ///< metres: max(0, shortest - goal_tolerance), the goal region
   double path_length_ratio{0.0};     ///< path_length / reference_length; NaN unless goal reached
   double optimal_time{0.0};          ///< seconds: reference_length / v_max
