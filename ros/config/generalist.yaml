@@ -17,6 +17,11 @@ lidar:
 # line to it (0.05 m beyond the radius), as in configs/eval/deploy.yaml.
 plan_lookahead: 1.0
 plan_sight_margin: 0.05
+# Inside a passage narrower than 2 x 0.155 m, the farthest plan point keeping 0.025 m beyond the
+# radius (configs/eval/deploy.yaml). Checked with this file's shield margin (0.04) in the
+# evaluator's explored plan, validation worlds, seed 2000: goals 276 -> 280 of 320 (cellular),
+# 348 -> 350 of 360.
+plan_sight_narrow_margin: 0.025
 # The safety shield with its recovery, as in configs/eval/deploy.yaml (docs/PLANNERS.md "Safety
 # shield", docs/GENERALIZATION.md "As deployed"): the shield keeps the robot off obstacles; after
 # 10 control steps (1 s) barely moving it turns toward the free direction nearest the goal. The
