@@ -110,6 +110,10 @@ void print_summary(const EvalResult& r) {
   row("min clearance (m)", interval(f.min_clearance, 3), interval(s.min_clearance, 3));
   row("BARN score", interval(f.barn_score, 3), interval(s.barn_score, 3));
   row("SPL", interval(f.spl, 3), interval(s.spl, 3));
+  if (f.not_drivable + s.not_drivable > 0) {
+    std::printf("not drivable (no path keeps the collision reading): %d fixed, %d sampled\n",
+                f.not_drivable, s.not_drivable);
+  }
 }
 
 /// Every evaluated path on the map: fixed episodes in red, sampled ones in blue, and the shortest
@@ -162,6 +166,12 @@ void print_worlds_summary(const WorldsResult& r) {
   };
   for (const WorldGroupSummary& g : r.families) row(g);
   row(r.aggregate);
+  if (r.aggregate.all.not_drivable > 0) {
+    std::printf(
+        "%d of %d episodes are not drivable: no path keeps the collision reading from "
+        "every obstacle (drivable_path_length, docs/METRICS.md); they count as failures\n",
+        r.aggregate.all.not_drivable, r.aggregate.all.episodes);
+  }
 }
 
 /// The command-line values resolved into the evaluator's configs.

@@ -88,6 +88,26 @@ TEST(CliEvalWorlds, OneFileKeepsTheOneWorldFormat) {
   EXPECT_TRUE(exists(out + "/paths.png"));
 }
 
+TEST(CliEvalWorlds, EpisodesWithoutADrivablePathAreCountedAndSaid) {
+  // A wall at x = 0 with a 0.24 m gap: wide enough for the 0.21 m robot, narrower than twice the
+  // collision reading (0.13 m), so no start/goal pair across it is drivable; the open world is.
+  const std::string worlds = temp_folder("drivable");
+  write(worlds + "/gap.yaml",
+        "name: gap\narena: {width: 4.0, height: 4.0}\nstart: {x: -1.0, y: 0.0, yaw: 0.0}\n"
+        "goal: {x: 1.0, y: 0.0}\nobstacles:\n"
+        "  - {box: {x: 0.0, y: 1.06, width: 0.1, height: 1.88}}\n"
+        "  - {box: {x: 0.0, y: -1.06, width: 0.1, height: 1.88}}\n");
+  const std::string out = temp_folder("drivable_out");
+  const CommandResult r = run_sacnav("eval --planner dwa --scenario " + paper("obstacle_free") +
+                                     " " + worlds + " --sampled 0 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(out + "/eval.json"));
+  EXPECT_EQ(j["aggregate"]["summary"]["all"]["not_drivable"], 1);
+  EXPECT_TRUE(j["worlds"][1]["episodes"][0]["metrics"]["drivable_path_length"].is_null());
+  EXPECT_GT(j["worlds"][0]["episodes"][0]["metrics"]["drivable_path_length"].get<double>(), 1.9);
+  EXPECT_NE(r.out.find("1 of 2 episodes are not drivable"), std::string::npos) << r.out;
+}
+
 TEST(CliEvalWorlds, FolderWithoutScenariosExits2NamingIt) {
   const std::string empty = temp_folder("empty");
   write(empty + "/readme.txt", "nothing here");
