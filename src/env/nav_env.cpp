@@ -300,10 +300,8 @@ void NavEnv::update_observation(int hits) {
     Vec2 target;
     if (plan_sight_.margin >= 0.0) {
       if (hits < 0) hits = scan_hits();
-      target = plan_.subgoal_in_sight(
-          p, lookahead, hit_x_.data(), hit_y_.data(), hits,
-          scenario_->robot.radius + plan_sight_.margin,
-          plan_sight_.narrow >= 0.0 ? scenario_->robot.radius + plan_sight_.narrow : -1.0);
+      target = plan_.subgoal_in_sight(p, lookahead, hit_x_.data(), hit_y_.data(), hits,
+                                      scenario_->robot.radius, plan_sight_);
     } else {
       target = plan_.subgoal(p, lookahead);
     }

@@ -131,18 +131,18 @@ Vec2 PlanFollower::subgoal(Vec2 p, double lookahead, double window) {
 }
 
 Vec2 PlanFollower::subgoal_in_sight(Vec2 p, double lookahead, const double* x, const double* y,
-                                    int n, double clearance, double narrow_clearance) {
-  const Vec2 far = subgoal(p, lookahead, 2.0);
+                                    int n, double radius, PlanSight sight) {
+  const Vec2 far = subgoal(p, lookahead);
+  if (sight.margin < 0.0) return far;
   Vec2 q = far;
-  if (farthest_visible(
-          lookahead, far, [&](Vec2 v) { return line_clear_of_points(p, v, x, y, n, clearance); },
-          0.05, q)) {
-    return q;
-  }
-  if (narrow_clearance >= 0.0 && narrow_clearance < clearance) {
-    farthest_visible(
-        lookahead, far,
-        [&](Vec2 v) { return line_clear_of_points(p, v, x, y, n, narrow_clearance); }, 0.05, q);
+  const auto farthest_keeping = [&](double margin) {
+    const double clearance = radius + margin;
+    return farthest_visible(
+        lookahead, far, [&](Vec2 v) { return line_clear_of_points(p, v, x, y, n, clearance); },
+        0.05, q);
+  };
+  if (!farthest_keeping(sight.margin) && sight.narrow >= 0.0 && sight.narrow < sight.margin) {
+    farthest_keeping(sight.narrow);
   }
   return q;
 }

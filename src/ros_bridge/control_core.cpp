@@ -202,11 +202,9 @@ ControlOutput ControlCore::tick(double now) {
           scan_hit_points(pose_, observation_.ranges.data(), sector_cos_.data(), sector_sin_.data(),
                           static_cast<int>(observation_.ranges.size()),
                           converter_.layout().range_cap, hit_x_.data(), hit_y_.data());
-      target = plan_.subgoal_in_sight(p, config_.plan_lookahead, hit_x_.data(), hit_y_.data(), hits,
-                                      config_.robot.radius + config_.plan_sight_margin,
-                                      config_.plan_sight_narrow_margin >= 0.0
-                                          ? config_.robot.radius + config_.plan_sight_narrow_margin
-                                          : -1.0);
+      target = plan_.subgoal_in_sight(
+          p, config_.plan_lookahead, hit_x_.data(), hit_y_.data(), hits, config_.robot.radius,
+          {config_.plan_sight_margin, config_.plan_sight_narrow_margin});
     } else if (plan_.active()) {
       target = plan_.subgoal(p, config_.plan_lookahead);
     }

@@ -200,10 +200,12 @@ TEST(PlanFollower, SubgoalInSightInsideAPassageNarrowerThanTheMarginKeepsTheNarr
     for (const double py : {-0.15, 0.15}) x.push_back(px), y.push_back(py);
   }
   const int n = static_cast<int>(x.size());
+  // Clearances centre to point: the radius 0.105 + the margins.
   const auto aim = [&](double clearance, double narrow) {
     PlanFollower f;
     f.set_plan({{0, 0}, {1, 0}, {1, 2}});
-    return f.subgoal_in_sight({0.55, 0.0}, 1.0, x.data(), y.data(), n, clearance, narrow);
+    return f.subgoal_in_sight({0.55, 0.0}, 1.0, x.data(), y.data(), n, 0.105,
+                              {clearance - 0.105, narrow < 0.0 ? -1.0 : narrow - 0.105});
   };
   const Vec2 wide = aim(0.155, -1.0);
   EXPECT_NEAR(wide.x, 1.0, 1e-9);
@@ -217,7 +219,8 @@ TEST(PlanFollower, SubgoalInSightInsideAPassageNarrowerThanTheMarginKeepsTheNarr
   // Where a line keeps the wide margin (before the passage) the narrow one is not used.
   PlanFollower f;
   f.set_plan({{0, 0}, {1, 0}, {1, 2}});
-  const Vec2 before = f.subgoal_in_sight({0.0, 0.0}, 1.0, x.data(), y.data(), n, 0.155, 0.13);
+  const Vec2 before =
+      f.subgoal_in_sight({0.0, 0.0}, 1.0, x.data(), y.data(), n, 0.105, {0.05, 0.025});
   EXPECT_LT(before.x, 0.5);  // stops at the mouth
 }
 
@@ -248,7 +251,7 @@ TEST(NavEnvPlan, LineOfSightSubgoalDoesNotAimThroughTheCorner) {
   const Vec2 start{-0.2, 0.0};
   EXPECT_TRUE(crosses_box(start, target(env)));  // off: through the wall
   env.reset(0);
-  env.set_global_plan(plan, 1.5, 0.0, 0.02);
+  env.set_global_plan(plan, 1.5, 0.0, {0.02});
   const Vec2 seen = target(env);
   EXPECT_FALSE(crosses_box(start, seen));
   EXPECT_LT(norm(seen - start), 1.0);

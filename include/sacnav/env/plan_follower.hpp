@@ -11,12 +11,10 @@
 namespace sacnav {
 
 /// Metres beyond the robot radius that a sub-goal in the scan's line of sight keeps
-/// (PlanFollower::subgoal_in_sight): `margin` (< 0: the sub-goal need not be in sight), and where
-/// no point along the lookahead keeps that much, `narrow` (< 0: no second try).
+/// (PlanFollower::subgoal_in_sight).
 struct PlanSight {
-  PlanSight(double margin_ = -1.0, double narrow_ = -1.0) : margin(margin_), narrow(narrow_) {}
-  double margin;
-  double narrow;
+  double margin{-1.0};  ///< < 0: the sub-goal need not be in sight
+  double narrow{-1.0};  ///< where no point keeps `margin`; < 0 or >= margin: no second try
 };
 
 class PlanFollower {
@@ -49,14 +47,14 @@ class PlanFollower {
     return farthest_visible(lookahead, far, visible, step, q) ? q : far;
   }
 
-  /// visible_subgoal() judged on points (world frame, e.g. scan_hit_points()): a point is
-  /// visible when the robot disc, driven straight to it, keeps `clearance` metres (centre to
-  /// point) from every one of them (line_clear_of_points). Where no point keeps that much (a
-  /// passage narrower than twice `clearance`, which a plan may take when nothing wider leads to
-  /// the goal), the farthest that keeps `narrow_clearance` (e.g. the robot radius; < 0 or >=
-  /// clearance: no second try) rather than the lookahead point past the passage's walls.
+  /// visible_subgoal() judged on points (world frame, e.g. scan_hit_points()) for a robot of
+  /// `radius` metres: a point is visible when the robot disc, driven straight to it, keeps
+  /// radius + sight.margin (centre to point) from every one of them (line_clear_of_points).
+  /// Where no point keeps that much (a passage narrower than twice that, which a plan may take
+  /// when nothing wider leads to the goal), the farthest that keeps radius + sight.narrow rather
+  /// than the lookahead point past the passage's walls. sight.margin < 0: subgoal().
   Vec2 subgoal_in_sight(Vec2 p, double lookahead, const double* x, const double* y, int n,
-                        double clearance, double narrow_clearance = -1.0);
+                        double radius, PlanSight sight);
 
   /// Metres of path from its start to the last projection.
   double progress() const { return progress_; }
