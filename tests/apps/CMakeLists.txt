@@ -29,3 +29,10 @@ if(TARGET sacnav_rl)
   add_dependencies(learner_cli_test sacnav)
   target_compile_definitions(learner_cli_test PRIVATE SACNAV_EXE="$<TARGET_FILE:sacnav>")
 endif()
+
+# The out-of-distribution stress set (scenarios/stress) is a recipe, not committed worlds: the
+# script must still make the worlds whose rows worlds.csv records, byte for byte.
+add_test(NAME scenarios.stress_set_regenerates
+  COMMAND sh -c "rm -rf \"$1\" && SACNAV=\"$2\" OUT=\"$1\" sh \"$3/generate.sh\" && cmp \"$1/worlds.csv\" \"$3/worlds.csv\""
+          stress ${CMAKE_CURRENT_BINARY_DIR}/stress $<TARGET_FILE:sacnav> ${PROJECT_SOURCE_DIR}/scenarios/stress)
+set_tests_properties(scenarios.stress_set_regenerates PROPERTIES TIMEOUT 600)
