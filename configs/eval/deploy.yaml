@@ -2,13 +2,19 @@
 # (seed 2000 on generator seeds 500000- and 700000-, never the test set): the safety shield of
 # configs/eval/shield.yaml with its recovery (after 10 steps barely moving, 1 s), and with
 # --global-plan shortest the sub-goal kept in the scan's line of sight (0.05 m beyond the radius).
-# margin 0.03 (0.04 until 2026-12-17 12:40): the smallest that keeps the shield's guarantee, the
-# robot centre never nearer a point than the collision reading (radius 0.105 + 0.03 - 0.005 of
-# arc spacing >= 0.13 m); it opens the 0.27-0.29 m passages of cellular worlds that 0.04 closes.
+# margin 0.0265 (2026-12-25; 0.03 before, 0.04 until 2026-12-17 12:40): since the shield checks
+# its arcs exactly and adds the convex corners that lie between two beams (docs/PLANNERS.md), the
+# centre keeps radius 0.105 + 0.0265 = 0.1315 m from every point, 1.5 mm beyond the collision
+# reading c_o = 0.13 m for what the scan cannot resolve between beams (0.025 collided at box and
+# polygon corners). With the sampled arcs 0.03 was the smallest that kept c_o between samples.
+# Chosen on validation only (seed 2000; old shield 0.03 -> new shield 0.0265, goals): known map
+# cellular 313 -> 317 of 320, the 360 episodes 358 -> 358; explored 289 -> 295 and 353 -> 353;
+# no collision in any of the four (0.025: 7 collisions; new shield at 0.0275: 316, 358, 294, 352;
+# at 0.03: 311, 358). The 0.27-0.28 m passages of cellular worlds are what the tighter margin opens.
 # On a robot with a noisy lidar keep more (ros/config/generalist.yaml: 0.04).
 #   sacnav eval --policy models/generalist.sacnav --eval-config configs/eval/deploy.yaml ...
 #   SHIELD=configs/eval/deploy.yaml tools/evaluate-generalization.sh OUT POLICY...
-shield: {enabled: true, horizon: 0.3, margin: 0.03, steer_samples: 21, steer_weight: 1.0,
+shield: {enabled: true, horizon: 0.3, margin: 0.0265, steer_samples: 21, steer_weight: 1.0,
          recovery_after: 10}
 plan_sight_margin: 0.05
 # plan_sight_narrow_margin 0.025 (2026-12-25): inside a passage narrower than 2 x (0.105 + 0.05) m

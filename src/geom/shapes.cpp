@@ -73,6 +73,27 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return norm(p - (a + t * e));
 }
 
+double point_arc_distance(Vec2 p, double curvature, double length) {
+  if (curvature == 0.0) return point_segment_distance(p, {0.0, 0.0}, {length, 0.0});
+  if (curvature < 0.0) {  // mirror a clockwise arc onto the counter-clockwise one
+    p.y = -p.y;
+    curvature = -curvature;
+  }
+  // Centre (0, 1/k). Written in k x and k y so that nothing cancels as k goes to 0 (the arc of a
+  // nearly straight command): p's angle about the centre from the start, in the direction of
+  // travel, and |distance to the centre - radius| = |k |p|^2 - 2 y| / (1 + k distance).
+  const double sweep = curvature * length;
+  const double kx = curvature * p.x, ky = curvature * p.y;
+  double angle = std::atan2(kx, 1.0 - ky);
+  if (angle < 0.0) angle += 2.0 * kPi;
+  if (sweep >= 2.0 * kPi || angle <= sweep) {
+    return std::abs(kx * p.x + ky * p.y - 2.0 * p.y) / (1.0 + std::hypot(kx, 1.0 - ky));
+  }
+  const double half = std::sin(0.5 * sweep);
+  const Vec2 end{std::sin(sweep) / curvature, 2.0 * half * half / curvature};
+  return std::min(norm(p), norm(p - end));
+}
+
 double point_polygon_boundary_distance(Vec2 p, const Polygon& polygon) {
   double best = kNoHit;
   const auto& pts = polygon.points;

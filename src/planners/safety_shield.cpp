@@ -12,9 +12,6 @@
 namespace sacnav {
 namespace {
 
-/// Arc-length spacing of the checked poses (m): the clearance between two checked poses can be
-/// at most half of it below the smaller checked value, which the margin must cover.
-constexpr double kArcStep = 0.01;
 /// Metres from a rotating segment's line to its surface (the tracker sees a door's face; its
 /// pivot line runs through the middle of the door).
 constexpr double kDoorHalfWidth = 0.05;
@@ -26,10 +23,7 @@ void validate_safety_shield_config(const SafetyShieldConfig& c, const std::strin
     throw InputError(source + ": shield." + key + " " + rule + ", got " + std::to_string(value));
   };
   if (!(c.horizon > 0.0 && c.horizon <= 10.0)) bad("horizon", "must be in (0, 10] s", c.horizon);
-  if (!(c.margin >= kArcStep / 2 && c.margin <= 1.0)) {
-    bad("margin", "must be in [0.005, 1] m (it covers the 0.01 m spacing of the checked poses)",
-        c.margin);
-  }
+  if (!(c.margin >= 0.0 && c.margin <= 1.0)) bad("margin", "must be in [0, 1] m", c.margin);
   if (c.speed_samples < 1 || c.speed_samples > 1000) {
     bad("speed_samples", "must be in [1, 1000]", c.speed_samples);
   }
@@ -84,34 +78,120 @@ SafetyShield::SafetyShield(const RobotConfig& robot, const LidarConfig& lidar, d
     beam_cos_.push_back(std::cos(angle));
     beam_sin_.push_back(std::sin(angle));
   }
-  hit_x_.resize(beam_cos_.size());
-  hit_y_.resize(beam_cos_.size());
+  const std::size_t n = beam_angle_.size();
+  beam_spacing_ = n > 1 ? (beam_angle_[n - 1] - beam_angle_[0]) / static_cast<double>(n - 1) : 0.0;
+  beams_round_ = n > 2 && beam_angle_[n - 1] - beam_angle_[0] + 1.5 * beam_spacing_ >= 2.0 * kPi;
+  // Room for a corner point between every two neighbouring beams besides the hits.
+  hit_x_.resize(2 * n);
+  hit_y_.resize(2 * n);
   all_x_.resize(beam_cos_.size());
   all_y_.resize(beam_cos_.size());
 }
 
 double SafetyShield::arc_clearance(double omega, double v) const {
   // The robot holds (omega, v) for the horizon, then brakes along the same arc (curvature
-  // omega / v) at its acceleration limit, if it has one.
+  // omega / v) at its acceleration limit, if it has one: one arc, checked exactly.
   const double hold = std::max(config_.horizon, dt_);
   double length = v * hold;
   if (robot_.max_linear_accel > 0.0) length += v * v / (2.0 * robot_.max_linear_accel);
   const double curvature = v > 0.0 ? omega / v : 0.0;
-  const int samples = std::max(1, static_cast<int>(std::ceil(length / kArcStep)));
   double nearest = std::numeric_limits<double>::infinity();
-  for (int j = 1; j <= samples; ++j) {
-    const double s = length * j / samples;
-    double cx = s, cy = 0.0;
-    if (std::abs(curvature * s) > 1e-9) {
-      cx = std::sin(curvature * s) / curvature;
-      cy = (1.0 - std::cos(curvature * s)) / curvature;
+  for (int i = 0; i < hits_; ++i) {
+    nearest = std::min(nearest, point_arc_distance({hit_x_[i], hit_y_[i]}, curvature, length));
+  }
+  return nearest;
+}
+
+double SafetyShield::add_corner_points(const double* ranges, double reach) {
+  // The hits are points of surfaces whose parts between two beams the scan does not see, and a
+  // convex corner there sticks out toward the robot beyond both hits (a box corner, a polygon's
+  // spike; cellular worlds have none). For neighbouring beams k, k + 1 that hit one surface:
+  // - faces seen by two beams on both sides (k - 1, k and k + 1, k + 2): the corner is where the
+  //   lines through each face's two hits meet; it counts as a hit point where it lies between the
+  //   two beams on the robot's side of their hits' chord (parallel lines: a flat face, nothing; a
+  //   meeting point behind the chord: a concave corner, nothing);
+  // - a face seen by two beams on one side only (the other side's neighbour sees something else):
+  //   the face goes on toward the other beam at most until that beam's ray, where the beam would
+  //   have seen it; the point of that stretch nearest the robot counts as a hit point;
+  // - an edge between the beams (one sees past the other's surface, or sees nothing): the nearer
+  //   surface may go on to the other beam's ray, where the corner of a spike pointing at the robot
+  //   can be; the same stretch rule.
+  // On a circle the added points lie within about a millimetre of the surface at the ranges the
+  // shield checks; on a flat face the second rule finds the face itself between the beams.
+  const int n = static_cast<int>(beam_angle_.size());
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (n < 4) return kInf;
+  auto point = [&](int k, Vec2& p) {
+    if (!beams_round_ && (k < 0 || k >= n)) return false;
+    k = (k + n) % n;
+    const double r = ranges[k];
+    if (!(r >= 0.0) || !(r < range_cutoff_)) return false;
+    p = {r * beam_cos_[k], r * beam_sin_[k]};
+    return true;
+  };
+  // Neighbouring hits on one surface: no farther apart than an oblique face (up to ~75 degrees of
+  // incidence) puts them.
+  auto same_surface = [&](Vec2 a, Vec2 b) {
+    return norm(b - a) <= 4.0 * std::max(norm(a), norm(b)) * beam_spacing_ + 0.01;
+  };
+  double nearest = std::numeric_limits<double>::infinity();
+  auto add = [&](Vec2 x) {
+    const double r = norm(x);
+    if (r > reach) return;
+    hit_x_[hits_] = x.x;
+    hit_y_[hits_] = x.y;
+    ++hits_;
+    nearest = std::min(nearest, r);
+  };
+  // The face through `from` and `hit` (from beyond it) continued past `hit` to the ray `ray`
+  // (unit): its point nearest the robot, if the line reaches the ray ahead of the robot.
+  auto continued = [&](Vec2 from, Vec2 hit, Vec2 ray) {
+    const Vec2 d = hit - from;
+    const double den = cross(d, ray);
+    if (std::abs(den) < 1e-12) return;
+    const double t = cross(ray, hit) / den;  // hit + t d lies on the ray's line
+    const Vec2 end = hit + t * d;
+    if (!(t > 0.0) || !(dot(end, ray) > 0.0)) return;
+    const Vec2 e = end - hit;  // the stretch's point nearest the robot
+    const double u = std::clamp(-dot(hit, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
+    add(hit + u * e);
+  };
+  const int last = beams_round_ ? n : n - 1;
+  for (int k = 0; k < last; ++k) {
+    Vec2 a0, a1, b1, b0;  // a0 = beam k - 1, a1 = k, b1 = k + 1, b0 = k + 2
+    const bool hit_a = point(k, a1), hit_b = point(k + 1, b1);
+    if (!hit_a && !hit_b) continue;
+    const double near = std::min(hit_a ? norm(a1) : kInf, hit_b ? norm(b1) : kInf);
+    if (near > reach) continue;
+    const bool face_a = hit_a && point(k - 1, a0) && same_surface(a0, a1);
+    const bool face_b = hit_b && point(k + 2, b0) && same_surface(b1, b0);
+    const int ka = (k + n) % n, kb = (k + 1) % n;
+    const Vec2 ray_a{beam_cos_[ka], beam_sin_[ka]}, ray_b{beam_cos_[kb], beam_sin_[kb]};
+    if (!(hit_a && hit_b && same_surface(a1, b1))) {
+      // An edge between the beams (the other beam sees past it, or nothing): the nearer surface
+      // may go on up to the other beam's ray.
+      if (face_a && norm(a1) == near) continued(a0, a1, ray_b);
+      if (face_b && norm(b1) == near) continued(b0, b1, ray_a);
+      continue;
     }
-    for (int i = 0; i < hits_; ++i) {
-      const double dx = hit_x_[i] - cx, dy = hit_y_[i] - cy;
-      nearest = std::min(nearest, dx * dx + dy * dy);
+    if (face_a && face_b) {
+      const Vec2 da = a1 - a0, db = b1 - b0;
+      const double den = cross(da, db);
+      if (std::abs(den) < 1e-12) continue;  // parallel faces: a flat surface
+      const Vec2 x = a0 + (cross(b0 - a0, db) / den) * da;
+      const Vec2 chord = b1 - a1;
+      const double toward_robot = cross(chord, Vec2{0.0, 0.0} - a1);
+      const double side = cross(chord, x - a1);
+      if (!(side * toward_robot > 0.0)) continue;              // behind the chord: a concave corner
+      if (cross(a1, x) < 0.0 || cross(x, b1) < 0.0) continue;  // not between the two beams
+      add(x);
+    } else if (face_a) {
+      continued(a0, a1, ray_b);
+    } else if (face_b) {
+      continued(b0, b1, ray_a);
     }
   }
-  return std::sqrt(nearest);
+  return nearest;
 }
 
 void SafetyShield::set_scan_motion(bool fresh, const Pose2& motion, double elapsed) {
@@ -226,6 +306,7 @@ Action SafetyShield::limit(const Observation& obs, Action command, double curren
     ++hits_;
     now = std::min(now, r);
   }
+  now = std::min(now, add_corner_points(obs.ranges.data(), reach));
   // Keep the margin; where the robot is already closer, do not get closer still.
   required_ = std::min(robot_.radius + config_.margin, now) - 1e-9;
   // The slowest v the robot can reach within this step.

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "sacnav/core/rng.hpp"
 
 namespace sacnav {
 namespace {
@@ -118,6 +122,51 @@ TEST(IsSimple, RejectsBowTieAndRepeatedPoints) {
   EXPECT_FALSE(is_simple(Polygon{{{0, 0}, {1, 0}, {1, 0}, {0, 1}}}));
   EXPECT_FALSE(is_simple(Polygon{{{0, 0}, {1, 0}, {2, 0}}}));  // zero area
   EXPECT_TRUE(is_simple(Polygon{{{0, 0}, {1, 0}, {0.5, 0.2}}}));
+}
+
+// Point-to-arc distance against the minimum over 5001 poses along the path (the oracle is at
+// most half a pose spacing above the true value), for both turning directions, straight paths,
+// near-straight ones, sweeps past a full turn and points on every side, including the centre.
+TEST(PointArcDistance, MatchesADenselySampledPath) {
+  Rng rng(7);
+  constexpr int kPoses = 5000;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int kind = trial % 5;
+    const double length = rng.uniform(0.0, 1.5);
+    double curvature = rng.uniform(-8.0, 8.0);
+    if (kind == 1) curvature = 0.0;
+    if (kind == 2) curvature = rng.uniform(-1e-6, 1e-6);
+    if (kind == 3) curvature = (trial % 2 ? 1 : -1) * rng.uniform(4.5, 9.0);  // sweeps > 2 pi
+    Vec2 p{rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5)};
+    if (kind == 4 && std::abs(curvature) > 0.1) p = {0.0, 1.0 / curvature};  // the centre
+    double oracle = std::numeric_limits<double>::infinity();
+    for (int j = 0; j <= kPoses; ++j) {
+      const double s = length * j / kPoses;
+      Vec2 c{s, 0.0};
+      if (std::abs(curvature * s) > 1e-12) {
+        const double half = std::sin(0.5 * curvature * s);  // 1 - cos without cancellation
+        c = {std::sin(curvature * s) / curvature, 2.0 * half * half / curvature};
+      }
+      oracle = std::min(oracle, norm(p - c));
+    }
+    const double exact = point_arc_distance(p, curvature, length);
+    EXPECT_LE(exact, oracle + 1e-9) << "curvature " << curvature << " length " << length;
+    EXPECT_GE(exact, oracle - 0.5 * length / kPoses - 1e-9)
+        << "curvature " << curvature << " length " << length << " p " << p.x << "," << p.y;
+  }
+}
+
+TEST(PointArcDistance, EndsAndCentre) {
+  // A quarter circle of radius 1 counter-clockwise from the origin ends at (1, 1).
+  const double quarter = 0.5 * kPi;
+  EXPECT_NEAR(point_arc_distance({0.0, 1.0}, 1.0, quarter), 1.0, kTol);    // the centre
+  EXPECT_NEAR(point_arc_distance({2.0, 1.0}, 1.0, quarter), 1.0, kTol);    // beyond the arc
+  EXPECT_NEAR(point_arc_distance({1.0, 2.0}, 1.0, quarter), 1.0, kTol);    // past the end
+  EXPECT_NEAR(point_arc_distance({-1.0, 0.0}, 1.0, quarter), 1.0, kTol);   // behind the start
+  EXPECT_NEAR(point_arc_distance({1.0, -1.0}, -1.0, quarter), 0.0, kTol);  // clockwise end
+  EXPECT_NEAR(point_arc_distance({0.5, 0.3}, 0.0, 2.0), 0.3, kTol);        // straight
+  EXPECT_NEAR(point_arc_distance({3.0, 0.0}, 0.0, 2.0), 1.0, kTol);
+  EXPECT_NEAR(point_arc_distance({0.7, 0.2}, 0.0, 0.0), norm(Vec2{0.7, 0.2}), kTol);  // no motion
 }
 
 TEST(WrapAngle, RangeIsHalfOpen) {

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "planners/planner_test_util.hpp"
 #include "sacnav/core/config.hpp"
 #include "sacnav/core/error.hpp"
 #include "sacnav/core/rng.hpp"
+#include "sacnav/sim/sim.hpp"
 
 namespace sacnav {
 namespace {
@@ -166,7 +168,7 @@ TEST(SafetyShield, RefusesAReadingCountThatIsNotTheSensors) {
 
 TEST(SafetyShield, ConfigErrorsNameTheKey) {
   for (const char* text :
-       {"horizon: 0.0", "horizon: .nan", "margin: 0.001", "margin: 2.0", "speed_samples: 0",
+       {"horizon: 0.0", "horizon: .nan", "margin: -0.001", "margin: 2.0", "speed_samples: 0",
         "enabled: maybe", "steer_samples: -1", "steer_weight: -1", "recovery_after: -1",
         "recovery_steps: 0", "recovery_speed: -0.1", "recovery_free: .nan"}) {
     try {
@@ -256,6 +258,95 @@ TEST(SafetyShield, RecoveryTurnsTowardTheFreeDirectionNearestTheGoal) {
   shield.reset();
   for (int i = 0; i < 2; ++i) shield.filter(obs, {0.0, 0.3});
   EXPECT_EQ(shield.recoveries(), 1);  // reset forgot the held steps
+}
+
+// The generalist's sensor (108 beams, 3.33 degrees apart) at the origin facing +x, and a spike
+// (a 40-degree polygon tip, or a box corner) pointing at the robot between the beams at 0 and
+// 3.33 degrees, its tip `tip` metres away.
+Observation spike_observation(const std::string& obstacle, std::shared_ptr<const Scenario>& s) {
+  s = std::make_shared<const Scenario>(parse_scenario(
+      "name: t\narena: {width: 4.0, height: 4.0}\nstart: {x: 0.0, y: 0.0, yaw: 0.0}\n"
+      "goal: {x: 1.5, y: 1.5}\nlidar: {beams: 108, angle_min_deg: -180.0, angle_max_deg: "
+      "176.6666666666667, range_max: 3.5}\nobstacles: [" +
+          obstacle + "]\n",
+      "spike"));
+  Observation obs = open_observation(*s, 2.0, 0.0);
+  Rng rng(1);
+  scan(*s, Pose2{0.0, 0.0, 0.0}, 0.0, obs.ranges.data(), rng);
+  return obs;
+}
+
+std::string spike_polygon(double tip, double half_angle) {
+  const double a = 1.6666666666666667 * kPi / 180.0;  // between the beams at 0 and 3.33 degrees
+  const Vec2 t{tip * std::cos(a), tip * std::sin(a)};
+  const Vec2 p{t.x + 0.3 * std::cos(a + half_angle), t.y + 0.3 * std::sin(a + half_angle)};
+  const Vec2 q{t.x + 0.3 * std::cos(a - half_angle), t.y + 0.3 * std::sin(a - half_angle)};
+  char text[200];
+  std::snprintf(text, sizeof(text),
+                "{polygon: {points: [[%.6f, %.6f], [%.6f, %.6f], [%.6f, %.6f]]}}", t.x, t.y, p.x,
+                p.y, q.x, q.y);
+  return text;
+}
+
+// Driving straight at a spike whose tip lies between two beams: every hit point is farther than
+// the tip, and an arc that keeps the margin from the hits alone comes within it of the tip. The
+// shield's corner points (the faces' lines met between the beams) stop it; a command that keeps
+// the margin from the true tip still passes.
+TEST(SafetyShield, ACornerBetweenTwoBeamsIsKeptClearOf) {
+  for (const double half : {20.0, 45.0}) {  // a polygon spike and a right-angled corner
+    std::shared_ptr<const Scenario> s;
+    const double tip = 0.2;
+    const Observation obs = spike_observation(spike_polygon(tip, half * kPi / 180.0), s);
+    double nearest_hit = 9.0;
+    for (double r : obs.ranges) nearest_hit = std::min(nearest_hit, r);
+    ASSERT_GT(nearest_hit, tip + 0.003) << half;  // the tip is between the beams
+    SafetyShieldConfig c = on(0.3, 0.0265);       // keeps the centre 0.1315 m from every point
+    SafetyShield shield(s->robot, s->lidar, s->sim.dt, c);
+    shield.filter(obs, {0.0, s->robot.v_max});  // takes in the hit points within reach of v_max
+    // Straight ahead for 0.3 s (no acceleration limit): the centre ends `travel` metres on.
+    auto v_for = [&](double travel) { return travel / 0.3; };
+    ASSERT_LE(v_for(tip - 0.1315 + 0.002), s->robot.v_max);
+    const double clear = 0.1315;
+    // Within the margin of the tip, outside it of every hit: unsafe only with the corner points.
+    const double inside = tip - clear + 0.002;
+    ASSERT_GT(nearest_hit - inside, clear) << half;
+    EXPECT_FALSE(shield.safe(0.0, v_for(inside))) << half << " deg spike, travel " << inside;
+    // A millimetre and a half short of the margin from the tip: safe.
+    EXPECT_TRUE(shield.safe(0.0, v_for(tip - clear - 0.0015))) << half;
+  }
+}
+
+// A flat wall and circles get no points in front of their surfaces beyond a fraction of a
+// millimetre: the corner points do not close the 0.27-0.28 m passages of cellular worlds.
+TEST(SafetyShield, CornerPointsStayOnFlatWallsAndCircles) {
+  for (const char* obstacle : {"{box: {x: 0.32, y: 0.0, width: 0.2, height: 2.0, yaw: 0.3}}",
+                               "{circle: {x: 0.225, y: 0.01, radius: 0.075}}",
+                               "{circle: {x: 0.3, y: -0.05, radius: 0.15}}"}) {
+    std::shared_ptr<const Scenario> s;
+    const Observation obs = spike_observation(obstacle, s);
+    SafetyShield shield(s->robot, s->lidar, s->sim.dt, on(0.3, 0.0265));
+    shield.filter(obs, {0.0, s->robot.v_max});
+    // The largest straight travel the shield allows, against the exact one for the true surface.
+    const double most = 0.3 * s->robot.v_max;
+    double allowed = 0.0;
+    for (double travel = 0.0; travel < most; travel += 0.0002) {
+      if (!shield.safe(0.0, travel / 0.3)) break;
+      allowed = travel;
+    }
+    double exact = 0.0;
+    for (double travel = 0.0; travel < most; travel += 0.0002) {
+      bool clear = true;
+      for (double u = 0.0; u <= travel + 1e-12 && clear; u += 0.0002) {
+        const double d = clearance(*s, {u, 0.0}, 0.0);
+        clear = d >= 0.1315;
+      }
+      if (!clear) break;
+      exact = travel;
+    }
+    ASSERT_LT(exact, most - 0.001) << obstacle;      // the surface limits the travel
+    EXPECT_LE(allowed, exact + 0.0005) << obstacle;  // never past the true surface's margin
+    EXPECT_GE(allowed, exact - 0.0012) << obstacle;  // and at most ~1 mm short of it
+  }
 }
 
 // Random commands among circles, boxes and a polygon seen by a 360-beam scan: without the shield

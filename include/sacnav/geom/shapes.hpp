@@ -39,6 +39,10 @@ double ray_arena(Vec2 origin, Vec2 dir, double half_width, double half_height);
 
 bool point_in_polygon(Vec2 p, const Polygon& polygon);
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
+/// Distance from p to the path of a point that starts at the origin heading +x and moves `length`
+/// metres (>= 0) at constant `curvature` (1/m, counter-clockwise positive, 0 straight): the
+/// circular arc or segment itself, both ends included. Exact (the safety shield's arc check).
+double point_arc_distance(Vec2 p, double curvature, double length);
 /// Distance from p to the polygon's boundary (0 on it); independent of inside/outside.
 double point_polygon_boundary_distance(Vec2 p, const Polygon& polygon);
 

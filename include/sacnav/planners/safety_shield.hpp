@@ -2,14 +2,16 @@
 // Safety shield: a collision monitor between any policy and the robot, as deployed stacks put one
 // after the local planner (Nav2's collision_monitor, "approach" model; shielded RL, Alshiekh et
 // al. 2018). Each control step it forward-simulates the proposed (omega, v) as an arc against the
-// current scan's hit points. A command whose arc keeps the robot disc `margin` clear of every
-// point for `horizon` seconds (braking at the robot's acceleration limit where it has one) passes
-// unchanged. Otherwise the shield sends the safe command nearest to it: with steer_samples = 0
-// the same omega at the largest safe v (a pure speed limit); with steer_samples > 0 also other
-// turn rates, minimising ((v - v') / v_max)^2 + steer_weight ((omega - omega') / omega range)^2,
-// so the robot slides past a corner instead of stopping at it. v = 0 (turning in place) is always
-// safe for a disc robot, so a safe command always exists and v is never raised. It sees what the
-// scan sees: obstacles between beams, behind the scan or moving are not modelled.
+// current scan's hit points, plus the convex corners the scan implies between neighbouring beams
+// (add_corner_points). A command whose arc keeps the robot disc `margin` clear of every point for
+// `horizon` seconds (braking at the robot's acceleration limit where it has one; the distance
+// along the arc computed exactly) passes unchanged. Otherwise the shield sends the safe command
+// nearest to it: with steer_samples = 0 the same omega at the largest safe v (a pure speed
+// limit); with steer_samples > 0 also other turn rates, minimising ((v - v') / v_max)^2 +
+// steer_weight ((omega - omega') / omega range)^2, so the robot slides past a corner instead of
+// stopping at it. v = 0 (turning in place) is always safe for a disc robot, so a safe command
+// always exists and v is never raised. It sees what the scan sees: obstacles behind the scan or
+// moving are not modelled, and between beams only the corners the neighbouring hits imply.
 // Recovery (recovery_after > 0): a policy that keeps pushing into what the shield stops, or that
 // stands still, can hold the robot in place for the rest of an episode. After `recovery_after`
 // consecutive steps at which the sent v was below a tenth of v_max, the shield drives a recovery
@@ -117,6 +119,9 @@ class SafetyShield {
   /// Smallest distance (m) from the robot centre to a hit point along the arc of (omega, v)
   /// started now, held for the horizon, then braking at the acceleration limit (if any).
   double arc_clearance(double omega, double v) const;
+  /// Appends to the hit points the convex corners that lie between two beams (see the .cpp) and
+  /// within `reach` metres; returns the nearest one's distance (infinity: none).
+  double add_corner_points(const double* ranges, double reach);
   /// Candidate `j` of a search over `samples` evenly spaced turn rates (j = -1: the command's
   /// own) and its cost term steer_weight * (change / omega range)^2.
   std::pair<double, double> steer_candidate(int j, int samples, double command_omega) const;
@@ -136,7 +141,9 @@ class SafetyShield {
   double dt_;
   SafetyShieldConfig config_;
   std::vector<double> beam_angle_, beam_cos_, beam_sin_;
-  std::vector<double> hit_x_, hit_y_;  ///< hit points of the current scan, robot frame
+  std::vector<double> hit_x_, hit_y_;  ///< hit and corner points of the current scan, robot frame
+  double beam_spacing_{0.0};           ///< radians between neighbouring beams
+  bool beams_round_{false};            ///< the beams go all the way round (last meets first)
   std::vector<double> all_x_, all_y_;  ///< every hit point, out of reach too (recovery)
   int hits_{0};
   double required_{0.0};  ///< metres, centre to every hit point, for the last filter()
