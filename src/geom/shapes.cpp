@@ -73,25 +73,37 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return norm(p - (a + t * e));
 }
 
-double point_arc_distance(Vec2 p, double curvature, double length) {
-  if (curvature == 0.0) return point_segment_distance(p, {0.0, 0.0}, {length, 0.0});
-  if (curvature < 0.0) {  // mirror a clockwise arc onto the counter-clockwise one
-    p.y = -p.y;
-    curvature = -curvature;
-  }
-  // Centre (0, 1/k). Written in k x and k y so that nothing cancels as k goes to 0 (the arc of a
-  // nearly straight command): p's angle about the centre from the start, in the direction of
-  // travel, and |distance to the centre - radius| = |k |p|^2 - 2 y| / (1 + k distance).
+Arc::Arc(double k, double l)
+    : curvature(std::abs(k)), length(l), mirror(k < 0.0), wedge(0), end{l, 0.0}, end_radial{} {
+  if (curvature == 0.0) return;
   const double sweep = curvature * length;
-  const double kx = curvature * p.x, ky = curvature * p.y;
-  double angle = std::atan2(kx, 1.0 - ky);
-  if (angle < 0.0) angle += 2.0 * kPi;
-  if (sweep >= 2.0 * kPi || angle <= sweep) {
-    return std::abs(kx * p.x + ky * p.y - 2.0 * p.y) / (1.0 + std::hypot(kx, 1.0 - ky));
+  wedge = sweep >= 2.0 * kPi ? 3 : sweep > kPi ? 2 : 1;
+  const double half = std::sin(0.5 * sweep);  // 1 - cos without cancellation
+  end = {std::sin(sweep) / curvature, 2.0 * half * half / curvature};
+  end_radial = {std::sin(sweep), -std::cos(sweep)};
+}
+
+double point_arc_distance(Vec2 p, const Arc& arc) {
+  if (arc.wedge == 0) return point_segment_distance(p, {0.0, 0.0}, arc.end);
+  if (arc.mirror) p.y = -p.y;  // a clockwise arc as the counter-clockwise one
+  // Centre (0, 1/k); q = k (p - centre) and the start's radial direction (0, -1), so nothing
+  // cancels as k goes to 0 (the arc of a nearly straight command). Is p's direction from the
+  // centre within the arc's sweep? Then |distance to the centre - radius| =
+  // |k |p|^2 - 2 y| / (1 + |q|); else the nearer end.
+  const double k = arc.curvature;
+  const Vec2 q{k * p.x, k * p.y - 1.0};
+  const Vec2 start{0.0, -1.0};
+  bool within = true;
+  if (arc.wedge == 1) {
+    within = cross(start, q) >= 0.0 && cross(q, arc.end_radial) >= 0.0;
+  } else if (arc.wedge == 2) {  // outside the (convex) rest of the turn
+    within = !(cross(arc.end_radial, q) > 0.0 && cross(q, start) > 0.0);
   }
-  const double half = std::sin(0.5 * sweep);
-  const Vec2 end{std::sin(sweep) / curvature, 2.0 * half * half / curvature};
-  return std::min(norm(p), norm(p - end));
+  if (within) {
+    return std::abs(k * (p.x * p.x + p.y * p.y) - 2.0 * p.y) / (1.0 + std::sqrt(dot(q, q)));
+  }
+  const Vec2 e = p - arc.end;
+  return std::sqrt(std::min(dot(p, p), dot(e, e)));
 }
 
 double point_polygon_boundary_distance(Vec2 p, const Polygon& polygon) {

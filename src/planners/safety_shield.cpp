@@ -15,6 +15,10 @@ namespace {
 /// Metres from a rotating segment's line to its surface (the tracker sees a door's face; its
 /// pivot line runs through the middle of the door).
 constexpr double kDoorHalfWidth = 0.05;
+/// Corner points only from scans at least this dense (radians between beams, 5 degrees): the
+/// paper's 10 beams over 180 degrees are 20 degrees apart, 7 cm at 0.2 m, where two hits say
+/// nothing about the surface between them.
+constexpr double kCornerMaxSpacing = 5.0 * kPi / 180.0;
 
 }  // namespace
 
@@ -94,10 +98,10 @@ double SafetyShield::arc_clearance(double omega, double v) const {
   const double hold = std::max(config_.horizon, dt_);
   double length = v * hold;
   if (robot_.max_linear_accel > 0.0) length += v * v / (2.0 * robot_.max_linear_accel);
-  const double curvature = v > 0.0 ? omega / v : 0.0;
+  const Arc arc(v > 0.0 ? omega / v : 0.0, length);
   double nearest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < hits_; ++i) {
-    nearest = std::min(nearest, point_arc_distance({hit_x_[i], hit_y_[i]}, curvature, length));
+    nearest = std::min(nearest, point_arc_distance({hit_x_[i], hit_y_[i]}, arc));
   }
   return nearest;
 }
@@ -118,9 +122,10 @@ double SafetyShield::add_corner_points(const double* ranges, double reach) {
   //   can be; the same stretch rule.
   // On a circle the added points lie within about a millimetre of the surface at the ranges the
   // shield checks; on a flat face the second rule finds the face itself between the beams.
+  // Sparse scans (beams more than kCornerMaxSpacing apart) get none.
   const int n = static_cast<int>(beam_angle_.size());
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (n < 4) return kInf;
+  if (n < 4 || beam_spacing_ > kCornerMaxSpacing) return kInf;
   auto point = [&](int k, Vec2& p) {
     if (!beams_round_ && (k < 0 || k >= n)) return false;
     k = (k + n) % n;

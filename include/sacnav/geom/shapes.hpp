@@ -39,10 +39,24 @@ double ray_arena(Vec2 origin, Vec2 dir, double half_width, double half_height);
 
 bool point_in_polygon(Vec2 p, const Polygon& polygon);
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
-/// Distance from p to the path of a point that starts at the origin heading +x and moves `length`
-/// metres (>= 0) at constant `curvature` (1/m, counter-clockwise positive, 0 straight): the
-/// circular arc or segment itself, both ends included. Exact (the safety shield's arc check).
-double point_arc_distance(Vec2 p, double curvature, double length);
+/// The path of a point that starts at the origin heading +x and moves `length` metres (>= 0) at
+/// constant `curvature` (1/m, counter-clockwise positive, 0 straight): a circular arc or a
+/// segment, worked out once for many point_arc_distance() calls.
+struct Arc {
+  Arc(double curvature, double length);
+  double curvature;  ///< >= 0 (a clockwise arc is kept mirrored: `mirror`)
+  double length;
+  bool mirror;
+  int wedge;        ///< 0 straight, 1 sweep <= pi, 2 pi < sweep < 2 pi, 3 a full turn or more
+  Vec2 end;         ///< the end point (mirrored)
+  Vec2 end_radial;  ///< from the centre to the end, times the curvature (a unit vector)
+};
+/// Distance from p to the arc or segment itself, both ends included. Exact (the safety shield's
+/// arc check); no trigonometry per call.
+double point_arc_distance(Vec2 p, const Arc& arc);
+inline double point_arc_distance(Vec2 p, double curvature, double length) {
+  return point_arc_distance(p, Arc(curvature, length));
+}
 /// Distance from p to the polygon's boundary (0 on it); independent of inside/outside.
 double point_polygon_boundary_distance(Vec2 p, const Polygon& polygon);
 
