@@ -25,6 +25,6 @@ plan_sight_narrow_margin: 0.025
 # The safety shield with its recovery, as in configs/eval/deploy.yaml (docs/PLANNERS.md "Safety
 # shield", docs/GENERALIZATION.md "As deployed"): the shield keeps the robot off obstacles; after
 # 10 control steps (1 s) barely moving it turns toward the free direction nearest the goal. The
-# margin stays 0.04 m here (the evaluator's 0.03 assumes exact readings; a real lidar is noisier).
+# margin stays 0.04 m here (the evaluator's 0.0265 assumes exact readings; a real lidar is noisier).
 shield: {enabled: true, horizon: 0.3, margin: 0.04, steer_samples: 21, steer_weight: 1.0,
          recovery_after: 10}
