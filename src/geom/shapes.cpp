@@ -73,8 +73,8 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return norm(p - (a + t * e));
 }
 
-Arc::Arc(double k, double l)
-    : curvature(std::abs(k)), length(l), mirror(k < 0.0), wedge(0), end{l, 0.0}, end_radial{} {
+Arc::Arc(double k, double length)
+    : curvature(std::abs(k)), mirror(k < 0.0), wedge(0), end{length, 0.0}, end_radial{} {
   if (curvature == 0.0) return;
   const double sweep = curvature * length;
   wedge = sweep >= 2.0 * kPi ? 3 : sweep > kPi ? 2 : 1;

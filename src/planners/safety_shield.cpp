@@ -139,7 +139,7 @@ double SafetyShield::add_corner_points(const double* ranges, double reach) {
   auto same_surface = [&](Vec2 a, Vec2 b) {
     return norm(b - a) <= 4.0 * std::max(norm(a), norm(b)) * beam_spacing_ + 0.01;
   };
-  double nearest = std::numeric_limits<double>::infinity();
+  double nearest = kInf;
   auto add = [&](Vec2 x) {
     const double r = norm(x);
     if (r > reach) return;
@@ -170,16 +170,8 @@ double SafetyShield::add_corner_points(const double* ranges, double reach) {
     if (near > reach) continue;
     const bool face_a = hit_a && point(k - 1, a0) && same_surface(a0, a1);
     const bool face_b = hit_b && point(k + 2, b0) && same_surface(b1, b0);
-    const int ka = (k + n) % n, kb = (k + 1) % n;
-    const Vec2 ray_a{beam_cos_[ka], beam_sin_[ka]}, ray_b{beam_cos_[kb], beam_sin_[kb]};
-    if (!(hit_a && hit_b && same_surface(a1, b1))) {
-      // An edge between the beams (the other beam sees past it, or nothing): the nearer surface
-      // may go on up to the other beam's ray.
-      if (face_a && norm(a1) == near) continued(a0, a1, ray_b);
-      if (face_b && norm(b1) == near) continued(b0, b1, ray_a);
-      continue;
-    }
-    if (face_a && face_b) {
+    const bool one_surface = hit_a && hit_b && same_surface(a1, b1);
+    if (one_surface && face_a && face_b) {
       const Vec2 da = a1 - a0, db = b1 - b0;
       const double den = cross(da, db);
       if (std::abs(den) < 1e-12) continue;  // parallel faces: a flat surface
@@ -190,10 +182,16 @@ double SafetyShield::add_corner_points(const double* ranges, double reach) {
       if (!(side * toward_robot > 0.0)) continue;              // behind the chord: a concave corner
       if (cross(a1, x) < 0.0 || cross(x, b1) < 0.0) continue;  // not between the two beams
       add(x);
-    } else if (face_a) {
-      continued(a0, a1, ray_b);
-    } else if (face_b) {
-      continued(b0, b1, ray_a);
+      continue;
+    }
+    // One face seen by two beams: continued to the other beam's ray. At an edge between the beams
+    // (the other beam sees past it, or nothing) only the nearer surface's face.
+    const int kb = (k + 1) % n;
+    if (face_a && (one_surface || norm(a1) == near)) {
+      continued(a0, a1, {beam_cos_[kb], beam_sin_[kb]});
+    }
+    if (face_b && (one_surface || norm(b1) == near)) {
+      continued(b0, b1, {beam_cos_[k], beam_sin_[k]});
     }
   }
   return nearest;

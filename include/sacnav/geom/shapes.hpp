@@ -45,7 +45,6 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
 struct Arc {
   Arc(double curvature, double length);
   double curvature;  ///< >= 0 (a clockwise arc is kept mirrored: `mirror`)
-  double length;
   bool mirror;
   int wedge;        ///< 0 straight, 1 sweep <= pi, 2 pi < sweep < 2 pi, 3 a full turn or more
   Vec2 end;         ///< the end point (mirrored)
