@@ -49,6 +49,9 @@ void validate_safety_shield_config(const SafetyShieldConfig& c, const std::strin
   if (!(c.recovery_free >= 0.0 && c.recovery_free <= 100.0)) {
     bad("recovery_free", "must be in [0, 100] m", c.recovery_free);
   }
+  if (!(c.recovery_min_free >= 0.0 && c.recovery_min_free <= 100.0)) {
+    bad("recovery_min_free", "must be in [0, 100] m (0: off)", c.recovery_min_free);
+  }
   if (!(c.mover_horizon >= 0.0 && c.mover_horizon <= 10.0)) {
     bad("mover_horizon", "must be in [0, 10] s (0: movers off)", c.mover_horizon);
   }
@@ -271,10 +274,38 @@ Action SafetyShield::recovery_command(const Observation& obs) {
       heading = beam_angle_[k];
     }
   }
+  if (config_.recovery_min_free > 0.0 && best > 0.5 * kPi) {
+    // Only away from the goal (or nowhere) is there that much room, as at the mouth of a passage
+    // barely wider than the robot: rather the direction within 90 degrees of the goal that gains
+    // the most toward it in a straight run (its clear length, capped at recovery_free, times the
+    // cosine of its angle off the goal), among runs of at least recovery_min_free.
+    double most = 0.0;
+    for (std::size_t k = 0; k < beam_angle_.size(); ++k) {
+      const double off = std::remainder(beam_angle_[k] - obs.goal_angle, 2.0 * kPi);
+      if (std::abs(off) >= 0.5 * kPi) continue;
+      const double run = straight_run(beam_cos_[k], beam_sin_[k], points, clearance);
+      if (run < config_.recovery_min_free || !(run * std::cos(off) > most)) continue;
+      most = run * std::cos(off);
+      heading = beam_angle_[k];
+    }
+  }
   heading = std::remainder(heading, 2.0 * kPi);
   const double omega = std::clamp(3.0 * heading, robot_.omega_min, robot_.omega_max);
   const double v = std::abs(heading) < 0.2 ? std::min(config_.recovery_speed, robot_.v_max) : 0.0;
   return {omega, v};
+}
+
+double SafetyShield::straight_run(double ux, double uy, int points, double clearance) const {
+  // The disc meets the point at along - sqrt(clearance^2 - across^2) where the point lies less
+  // than `clearance` across the line ahead.
+  double run = config_.recovery_free;
+  for (int i = 0; i < points; ++i) {
+    const double along = all_x_[i] * ux + all_y_[i] * uy;
+    const double across = all_x_[i] * uy - all_y_[i] * ux;
+    if (along <= 0.0 || std::abs(across) >= clearance) continue;
+    run = std::min(run, along - std::sqrt(clearance * clearance - across * across));
+  }
+  return std::max(run, 0.0);
 }
 
 std::pair<double, double> SafetyShield::steer_candidate(int j, int samples,

@@ -170,7 +170,8 @@ TEST(SafetyShield, ConfigErrorsNameTheKey) {
   for (const char* text :
        {"horizon: 0.0", "horizon: .nan", "margin: -0.001", "margin: 2.0", "speed_samples: 0",
         "enabled: maybe", "steer_samples: -1", "steer_weight: -1", "recovery_after: -1",
-        "recovery_steps: 0", "recovery_speed: -0.1", "recovery_free: .nan"}) {
+        "recovery_steps: 0", "recovery_speed: -0.1", "recovery_free: .nan",
+        "recovery_min_free: -0.1"}) {
     try {
       const auto c = config_from_yaml_text<SafetyShieldConfig>(text, "shield.yaml");
       validate_safety_shield_config(c, "shield.yaml");
@@ -258,6 +259,38 @@ TEST(SafetyShield, RecoveryTurnsTowardTheFreeDirectionNearestTheGoal) {
   shield.reset();
   for (int i = 0; i < 2; ++i) shield.filter(obs, {0.0, 0.3});
   EXPECT_EQ(shield.recoveries(), 1);  // reset forgot the held steps
+}
+
+// At the mouth of a passage barely wider than the robot the only long clear runs lead back: a
+// corridor 0.6 m wide whose end is an arc 0.45 m around the robot, the goal beyond it. Every
+// direction ahead is clear for 0.45 - (radius + margin) = 0.305 m, less than recovery_free (0.6
+// m), straight ahead gaining the most toward the goal; only the way back has 0.6 m. Without
+// recovery_min_free (0) the recovery turns the robot around; with it, drives it straight ahead.
+TEST(SafetyShield, RecoveryDrivesTowardTheGoalWhereOnlyTheWayBackIsLong) {
+  const auto s = wide_scene("[]");
+  Observation obs = open_observation(*s, 2.0, 0.0);  // goal straight ahead
+  for (std::size_t k = 0; k < obs.ranges.size(); ++k) {
+    const double angle = -kPi + k * kPi / 180.0;
+    const double end = 0.45 * std::abs(std::sin(angle)) < 0.3 && std::cos(angle) > 0.0 ? 0.45 : 1e9;
+    const double side = std::abs(std::sin(angle)) > 1e-9 ? 0.3 / std::abs(std::sin(angle)) : 1e9;
+    obs.ranges[k] = std::min({end, side, obs.ranges[k]});
+  }
+  auto recovery = [&](double min_free) {
+    SafetyShieldConfig c = on();
+    c.recovery_after = 3;
+    c.recovery_min_free = min_free;
+    SafetyShield shield(s->robot, s->lidar, s->sim.dt, c);
+    for (int i = 0; i < 3; ++i) shield.filter(obs, {0.0, 0.0});  // standing: held
+    EXPECT_EQ(shield.recoveries(), 1);
+    return shield.filter(obs, {0.0, 0.0});
+  };
+  const SafetyShieldConfig defaults;
+  const Action ahead = recovery(defaults.recovery_min_free);
+  EXPECT_DOUBLE_EQ(ahead.v, defaults.recovery_speed);
+  EXPECT_NEAR(ahead.omega, 0.0, 1e-9);
+  const Action back = recovery(0.0);
+  EXPECT_DOUBLE_EQ(back.v, 0.0);  // turning in place toward the way back
+  EXPECT_GT(std::abs(back.omega), 1.0);
 }
 
 // The generalist's sensor (108 beams, 3.33 degrees apart) at the origin facing +x, and a spike

@@ -19,6 +19,10 @@
 // direction nearest the observation's goal (or sub-goal) along which the robot disc can drive
 // `recovery_free` metres keeping the margin, then drives that way at `recovery_speed`, every
 // command still shielded (as Nav2's recovery behaviours take over from a stuck controller).
+// Where that direction lies more than 90 degrees from the goal (at the mouth of a passage barely
+// wider than the robot the only long clear runs may lead back), it takes instead the direction
+// within 90 degrees of the goal whose straight clear run (at least `recovery_min_free`, capped at
+// recovery_free) gains the most toward the goal.
 // Moving obstacles (mover_horizon > 0): a MoverTracker on the same scan
 // (planners/mover_tracker.hpp) gives the obstacles that move, with their velocities. A command also
 // has to keep the robot disc `mover_margin` clear of every tracked obstacle extrapolated at
@@ -55,6 +59,10 @@ struct SafetyShieldConfig {
   int recovery_steps{15};      ///< steps a recovery lasts
   double recovery_speed{0.1};  ///< m/s once facing the recovery direction
   double recovery_free{0.6};   ///< metres of clear straight travel a recovery direction needs
+  /// Metres: where the nearest direction with recovery_free lies over 90 degrees from the goal
+  /// (or none has it), the goal-ward direction of the most straight progress among those clear
+  /// for at least this (0: off, the nearest direction with recovery_free whatever its angle).
+  double recovery_min_free{0.15};
   double mover_horizon{0.0};   ///< seconds ahead checked against tracked movers (0: movers off)
   double mover_margin{0.05};   ///< metres kept between the robot disc and a tracked mover
   MoverTrackerConfig tracker;  ///< the scan tracker behind mover_horizon
@@ -70,6 +78,7 @@ struct SafetyShieldConfig {
     v.field("recovery_steps", recovery_steps, "steps");
     v.field("recovery_speed", recovery_speed, "m/s");
     v.field("recovery_free", recovery_free, "m");
+    v.field("recovery_min_free", recovery_min_free, "m (0 = off)");
     v.field("mover_horizon", mover_horizon, "s (0 = movers off)");
     v.field("mover_margin", mover_margin, "m");
     v.section("tracker", tracker);
@@ -131,6 +140,9 @@ class SafetyShield {
   Action limit(const Observation& obs, Action command, double current_v);
   /// The recovery's command for this step (before limit()).
   Action recovery_command(const Observation& obs);
+  /// Metres the robot disc can drive straight along (ux, uy) keeping `clearance` from the first
+  /// `points` of all_x_, all_y_ (robot frame), at most recovery_free.
+  double straight_run(double ux, double uy, int points, double clearance) const;
   /// mover_time(), and in `clear` the smallest gap (m, negative inside the margin) to any tracked
   /// mover over the horizon.
   double mover_check(double omega, double v, double& clear) const;
