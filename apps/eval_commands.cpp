@@ -34,6 +34,7 @@ namespace {
 struct EvalArgs {
   std::string planner;
   std::string policy;
+  std::string sensor_of;  ///< --sensor-of: a policy file whose sensor a classical planner runs
   std::vector<std::string> scenarios;
   std::string planner_config;
   std::string eval_config;
@@ -230,6 +231,42 @@ void note_shield_mismatch(const Policy& policy, const EvalConfig& eval, const st
 #endif
 }
 
+/// A classical planner with a policy file's sensor (--sensor-of): it requires that lidar, so the
+/// library fits every world to it and makes the planner again for the fitted world.
+class WithSensor final : public Policy {
+ public:
+  WithSensor(std::unique_ptr<Policy> inner, const LidarConfig& lidar)
+      : inner_(std::move(inner)), lidar_(lidar) {}
+  void reset() override { inner_->reset(); }
+  Action act(const Observation& obs) override { return inner_->act(obs); }
+  std::string name() const override { return inner_->name(); }
+  void executed(const Action& command) override { inner_->executed(command); }
+  bool required_lidar(LidarConfig& lidar) const override {
+    lidar = lidar_;
+    return true;
+  }
+
+ private:
+  std::unique_ptr<Policy> inner_;
+  LidarConfig lidar_;
+};
+
+/// The lidar the policy file of --sensor-of requires; InputError naming the file if none.
+LidarConfig sensor_of(const std::string& path) {
+  LidarConfig lidar;
+  std::unique_ptr<Policy> policy;
+  try {
+    policy = load_learned_policy(path);
+  } catch (const InputError& e) {
+    throw InputError(std::string("option --sensor-of: ") + e.what());
+  }
+  if (!policy->required_lidar(lidar)) {
+    throw InputError("option --sensor-of " + path +
+                     ": this policy names no sensor of its own (it runs each world's lidar)");
+  }
+  return lidar;
+}
+
 /// Runs the policy of the arguments on every world (the library applies a policy's own sensor).
 WorldsResult evaluate_policy(const EvalArgs& args, const ResolvedConfigs& c,
                              const std::vector<std::shared_ptr<const Scenario>>& worlds,
@@ -238,6 +275,13 @@ WorldsResult evaluate_policy(const EvalArgs& args, const ResolvedConfigs& c,
     const std::unique_ptr<Policy> policy = load_learned_policy(args.policy);
     note_shield_mismatch(*policy, c.eval, args.policy);
     return evaluate_worlds(worlds, *policy, c.env, c.eval, progress);
+  }
+  if (!args.sensor_of.empty()) {
+    const LidarConfig lidar = sensor_of(args.sensor_of);
+    const PolicyFactory make = [&](const Scenario& world) -> std::unique_ptr<Policy> {
+      return std::make_unique<WithSensor>(make_planner(args.planner, world, c.planner), lidar);
+    };
+    return evaluate_worlds(worlds, make, c.env, c.eval, progress);
   }
   const PolicyFactory make = [&](const Scenario& world) {
     return make_planner(args.planner, world, c.planner);
@@ -362,6 +406,10 @@ void run_eval(const EvalArgs& args) {
   if (args.planner.empty() == args.policy.empty()) {
     throw InputError("sacnav eval: give exactly one of --planner apf|dwa or --policy FILE");
   }
+  if (!args.sensor_of.empty() && args.planner.empty()) {
+    throw InputError("option --sensor-of " + args.sensor_of +
+                     ": only with --planner (a policy always runs its own sensor)");
+  }
   if (args.animate && (args.out.empty() || args.no_trajectories)) {
     throw InputError(
         "option --animate: needs --out DIR and the trajectories (no --no-trajectories)");
@@ -395,6 +443,9 @@ void add_eval_commands(CLI::App& app) {
   auto* policy =
       eval->add_option("--policy", args->policy, "Trained policy file (policy.* of a run)");
   planner->excludes(policy);
+  eval->add_option("--sensor-of", args->sensor_of,
+                   "With --planner: simulate the lidar this policy file requires in every world "
+                   "(a classical planner compared on the policy's sensor)");
   eval->add_option("--scenario", args->scenarios,
                    "Scenario YAML files and/or folders (every *.yaml inside, sorted); more than "
                    "one world gives per-world rows, per-family and overall aggregates")

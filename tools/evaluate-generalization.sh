@@ -8,6 +8,8 @@
 # PLANNERS="" skips the classical baselines (default "dwa apf"); SACNAV names the binary;
 # SHIELD=FILE evaluates everything behind the safety shield of that eval config (e.g.
 # configs/eval/shield.yaml), results under <name>-<file name>-<set> (e.g. -shield-, -deploy-).
+# PLANNER_SENSOR=POLICY runs DWA/APF with that policy file's lidar (sacnav eval --sensor-of), results
+# under <planner>-<policy name>-sensor-... (e.g. dwa-generalist-sensor-deploy-test-plan).
 set -euo pipefail
 out=${1:?usage: tools/evaluate-generalization.sh OUT [POLICY...]}
 shift
@@ -36,7 +38,9 @@ mkdir -p "$out"
 for planner in ${PLANNERS-dwa apf}; do
   for set in test paper; do
     for mode in ${PLANNER_PLANS:-none}; do
-      run $planner $set "$(tag_of $mode)" --planner $planner --global-plan $mode
+      run $planner${PLANNER_SENSOR:+-$(basename "$PLANNER_SENSOR" .sacnav)-sensor} $set \
+        "$(tag_of $mode)" --planner $planner --global-plan $mode \
+        ${PLANNER_SENSOR:+--sensor-of "$PLANNER_SENSOR"}
     done
   done
 done

@@ -135,5 +135,49 @@ TEST(CliEvalWorlds, UnreadableOrMissingScenarioExits2NamingIt) {
   EXPECT_NE(pictures.err.find("--pictures"), std::string::npos) << pictures.err;
 }
 
+// --sensor-of: a classical planner compared on a policy's sensor (the generalist's 108 rays over
+// 360 degrees instead of each scene's 10 beams over the front 180).
+TEST(CliEvalWorlds, SensorOfRunsAPlannerWithThePolicysLidar) {
+  const std::string model = std::string(SACNAV_SOURCE_DIR) + "/models/generalist.sacnav";
+  const std::string scenes = paper("obstacle_free") + " " + paper("discrete");
+  const std::string own = temp_folder("own"), fitted = temp_folder("fitted");
+  const CommandResult a =
+      run_sacnav("eval --planner dwa --scenario " + scenes + " --sampled 2 --out " + own);
+  ASSERT_EQ(a.code, 0) << a.err;
+  const CommandResult b = run_sacnav("eval --planner dwa --sensor-of " + model + " --scenario " +
+                                     scenes + " --sampled 2 --out " + fitted);
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(slurp(own + "/eval.json"));
+  const auto jb = nlohmann::json::parse(slurp(fitted + "/eval.json"));
+  EXPECT_EQ(ja["sensor"]["source"], "scenario");
+  EXPECT_EQ(jb["sensor"]["source"], "policy");
+  EXPECT_EQ(jb["sensor"]["lidar"]["beams"], 108);
+  EXPECT_EQ(jb["policy"], "dwa");
+  EXPECT_NE(b.out.find("108 beams"), std::string::npos) << b.out;
+  // The same episodes (start/goal draws) driven with another sensor: other paths.
+  EXPECT_EQ(ja["worlds"][1]["episodes"][1]["start"], jb["worlds"][1]["episodes"][1]["start"]);
+  EXPECT_NE(ja["worlds"][1]["episodes"][1]["metrics"]["path_length"],
+            jb["worlds"][1]["episodes"][1]["metrics"]["path_length"]);
+}
+
+TEST(CliEvalWorlds, SensorOfBadInputExits2NamingIt) {
+  const std::string scene = " --scenario " + paper("obstacle_free") + " --sampled 1";
+  const std::string model = std::string(SACNAV_SOURCE_DIR) + "/models/generalist.sacnav";
+  const CommandResult with_policy =
+      run_sacnav("eval --policy " + model + " --sensor-of " + model + scene);
+  EXPECT_EQ(with_policy.code, 2);
+  EXPECT_NE(with_policy.err.find("--sensor-of"), std::string::npos) << with_policy.err;
+  const std::string paper_policy = std::string(SACNAV_SOURCE_DIR) + "/models/u_shape.sacnav";
+  const CommandResult no_sensor =
+      run_sacnav("eval --planner dwa --sensor-of " + paper_policy + scene);
+  EXPECT_EQ(no_sensor.code, 2);
+  EXPECT_NE(no_sensor.err.find("u_shape.sacnav"), std::string::npos) << no_sensor.err;
+  const CommandResult missing =
+      run_sacnav("eval --planner dwa --sensor-of /nonexistent/policy.sacnav" + scene);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("--sensor-of"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent/policy.sacnav"), std::string::npos) << missing.err;
+}
+
 }  // namespace
 }  // namespace sacnav
