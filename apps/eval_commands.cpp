@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -276,15 +277,12 @@ WorldsResult evaluate_policy(const EvalArgs& args, const ResolvedConfigs& c,
     note_shield_mismatch(*policy, c.eval, args.policy);
     return evaluate_worlds(worlds, *policy, c.env, c.eval, progress);
   }
-  if (!args.sensor_of.empty()) {
-    const LidarConfig lidar = sensor_of(args.sensor_of);
-    const PolicyFactory make = [&](const Scenario& world) -> std::unique_ptr<Policy> {
-      return std::make_unique<WithSensor>(make_planner(args.planner, world, c.planner), lidar);
-    };
-    return evaluate_worlds(worlds, make, c.env, c.eval, progress);
-  }
-  const PolicyFactory make = [&](const Scenario& world) {
-    return make_planner(args.planner, world, c.planner);
+  std::optional<LidarConfig> lidar;  // --sensor-of: the policy file's sensor
+  if (!args.sensor_of.empty()) lidar = sensor_of(args.sensor_of);
+  const PolicyFactory make = [&](const Scenario& world) -> std::unique_ptr<Policy> {
+    std::unique_ptr<Policy> planner = make_planner(args.planner, world, c.planner);
+    if (!lidar) return planner;
+    return std::make_unique<WithSensor>(std::move(planner), *lidar);
   };
   return evaluate_worlds(worlds, make, c.env, c.eval, progress);
 }

@@ -284,8 +284,9 @@ Action SafetyShield::recovery_command(const Observation& obs) {
       const double off = std::remainder(beam_angle_[k] - obs.goal_angle, 2.0 * kPi);
       if (std::abs(off) >= 0.5 * kPi) continue;
       const double run = straight_run(beam_cos_[k], beam_sin_[k], points, clearance);
-      if (run < config_.recovery_min_free || !(run * std::cos(off) > most)) continue;
-      most = run * std::cos(off);
+      const double gain = run * std::cos(off);
+      if (run < config_.recovery_min_free || !(gain > most)) continue;
+      most = gain;
       heading = beam_angle_[k];
     }
   }
